@@ -1,0 +1,58 @@
+"""railvib_lib: the track and wheel/rail model of the railvib teaching notebooks.
+
+The paper taught here models a rail on a rail pad (or a soft "super-elastic"
+fastener), a sleeper or slab mass and an elastic bearing, in the frequency
+domain. Units are SI; frequencies are in Hz at the API; the time dependence is
+e^{i omega t}, downward is positive, and the model is per rail (half track).
+
+The rail's Young's modulus (2.1e11 Pa) and density (7850 kg/m^3) are not in the
+paper; they are assumed here (see :mod:`railvib_lib.parameters`).
+"""
+
+from .parameters import (
+    CHN60,
+    FASTENERS,
+    STEEL_DENSITY,
+    STEEL_YOUNGS_MODULUS,
+    SUPPORTS,
+    UIC60,
+    Layer,
+    Rail,
+    Track,
+    paper_track,
+)
+from .track import (
+    foundation_stiffness,
+    force_ratios,
+    force_transmissibility,
+    force_transmissibility_density,
+    mass_receptance,
+    natural_frequency,
+    pad_force_transmissibility,
+    rail_receptance,
+    wavenumbers,
+)
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "CHN60",
+    "UIC60",
+    "STEEL_YOUNGS_MODULUS",
+    "STEEL_DENSITY",
+    "SUPPORTS",
+    "FASTENERS",
+    "Rail",
+    "Layer",
+    "Track",
+    "paper_track",
+    "foundation_stiffness",
+    "wavenumbers",
+    "rail_receptance",
+    "mass_receptance",
+    "force_ratios",
+    "force_transmissibility",
+    "pad_force_transmissibility",
+    "force_transmissibility_density",
+    "natural_frequency",
+]
