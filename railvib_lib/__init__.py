@@ -32,6 +32,15 @@ from .track import (
     rail_receptance,
     wavenumbers,
 )
+from .wheel import (
+    PAPER_WHEEL,
+    Wheel,
+    contact_receptance,
+    interaction_force,
+    transmitted_force,
+    wheel_dynamic_stiffness,
+    wheel_receptance,
+)
 
 __version__ = "0.1.0"
 
@@ -55,4 +64,11 @@ __all__ = [
     "pad_force_transmissibility",
     "force_transmissibility_density",
     "natural_frequency",
+    "Wheel",
+    "PAPER_WHEEL",
+    "wheel_dynamic_stiffness",
+    "wheel_receptance",
+    "contact_receptance",
+    "interaction_force",
+    "transmitted_force",
 ]

@@ -1,7 +1,7 @@
 """Regenerate every paper figure: ``python -m railvib_lib.figures [--out DIR]``.
 
 Writes PNG and PDF files whose names contain ``fig1`` (the model sketch),
-``fig2`` and ``fig3`` to ``figures/`` (or DIR). The output is deterministic.
+``fig2``, ``fig3`` and ``fig5`` to ``figures/`` (or DIR). The output is deterministic.
 """
 
 from __future__ import annotations
@@ -18,6 +18,7 @@ FIGURES = {
     "fig1_track_model_sketch": plotting.model_sketch,
     "fig2_force_transmissibility": plotting.fig2,
     "fig3_force_density_along_track": plotting.fig3,
+    "fig5_wheel_rail_and_transmitted_force": plotting.fig5,
 }
 
 

@@ -23,6 +23,7 @@ __all__ = [
     "line_style",
     "fig2",
     "fig3",
+    "fig5",
     "model_sketch",
     "save_figure",
     "PAPER_FREQUENCIES",
@@ -178,6 +179,55 @@ def fig3(f=PAPER_FREQUENCIES, z=(0.0, 1.0, 2.0, 4.0), support="booted_sleeper"):
         )
         ax.set_ylim(1e-6, 3)
     axes[0].legend(loc="lower left")
+    return fig
+
+
+def fig5(f=PAPER_FREQUENCIES, wheel=None, roughness=1e-6):
+    """The paper's Fig. 5: wheel/rail force and force into the infrastructure for 1 um roughness.
+
+    Panel (a) booted-sleeper track, (b) floating-slab track. Solid: wheel/rail
+    force with the rail pad; dashed: with the super-elastic fastener;
+    dash-dot: force into the infrastructure with the rail pad; dotted: with
+    the super-elastic fastener (the paper's line styles). Eqs. (17) and (12).
+
+    Parameters
+    ----------
+    f : array_like, optional
+        Frequencies, Hz.
+    wheel : Wheel, optional
+        Defaults to :data:`railvib_lib.PAPER_WHEEL`.
+    roughness : float, optional
+        Roughness amplitude, m.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    from .wheel import PAPER_WHEEL, interaction_force, transmitted_force
+
+    wheel = PAPER_WHEEL if wheel is None else wheel
+    styles = {
+        ("wheel/rail", "rail_pad"): dict(linestyle="-", color="C0"),
+        ("wheel/rail", "super_elastic"): dict(linestyle="--", color="C0"),
+        ("infrastructure", "rail_pad"): dict(linestyle="-.", color="C3"),
+        ("infrastructure", "super_elastic"): dict(linestyle=":", color="C3", linewidth=2.0),
+    }
+    fig, axes = _subplots(2, sharey=True)
+    for ax, panel, support in zip(axes, "ab", SUPPORTS):
+        for fastener in FASTENERS:
+            t = paper_track(support, fastener)
+            lab = FASTENERS[fastener]["label"]
+            ax.plot(f, np.abs(interaction_force(t, wheel, f, roughness)), label=f"wheel/rail, {lab}",
+                    **styles["wheel/rail", fastener])
+        for fastener in FASTENERS:
+            t = paper_track(support, fastener)
+            lab = FASTENERS[fastener]["label"]
+            ax.plot(f, transmitted_force(t, wheel, f, roughness), label=f"infrastructure, {lab}",
+                    **styles["infrastructure", fastener])
+        frequency_axes(ax, f"force for {roughness * 1e6:g} µm roughness (N)",
+                       title=f"({panel}) {SUPPORTS[support]['label']} track")
+        ax.set_ylim(1e-2, 3e3)
+    axes[0].legend(loc="upper left")
     return fig
 
 

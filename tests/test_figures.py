@@ -14,7 +14,7 @@ def test_figures_command_writes_every_figure_deterministically(tmp_path):
     for out in (a, b):
         subprocess.run([sys.executable, "-m", "railvib_lib.figures", "--out", str(out)], check=True)
     names = sorted(p.name for p in a.iterdir())
-    for key in ("fig1", "fig2", "fig3"):
+    for key in ("fig1", "fig2", "fig3", "fig5"):
         assert any(key in n and n.endswith(".png") for n in names)
         assert any(key in n and n.endswith(".pdf") for n in names)
     assert digest(a) == digest(b)
