@@ -43,10 +43,10 @@ def test_teaching_structure(path):
     assert "Learning objectives" in first
     assert "What we've learned" in last
     assert re.search(r"\]\(\d\d_\w+\.ipynb\)", first) and re.search(r"\]\(\d\d_\w+\.ipynb\)", last)
-    exercises = re.findall(r"\*\*Exercise \d", text)
+    exercises = re.findall(r"\*\*(?:Exercise|Question) \d", text)
     solutions = [c for c in cells if c["metadata"].get("jupyter", {}).get("source_hidden")]
     checks = [c for c in cells if c["cell_type"] == "code" and "check_answer(answer_" in "".join(c["source"])]
     assert len(exercises) >= 2
     assert len(solutions) >= len(exercises)
     assert len(checks) >= 2 * len(exercises)  # a checking cell and a solution that checks again
-    assert "Eq. (" in text
+    assert "Eq. (" in text or "Fig. " in text

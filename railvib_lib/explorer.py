@@ -1,0 +1,371 @@
+"""The pad-stiffness explorer: ipywidgets controls over Figs. 2 and 5.
+
+A lecturer drags the pad stiffness from a stiff rail pad (100 MN/m^2) to a
+super-elastic fastener (20 MN/m^2) and the pad peak slides from about 200 Hz
+to about 100 Hz; the force into the structure and the wheel/rail force under a
+1 um roughness change with it.
+
+Works under any matplotlib backend. With ipympl (``%matplotlib widget``) the
+figure's canvas is itself a widget and is placed in the container; with any
+other backend (inline, Agg) the figure is shown in an ``ipywidgets.Output``
+that is refreshed after each change. Artists are updated with ``set_data``;
+the figure is never rebuilt.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from matplotlib.artist import Artist
+from matplotlib.ticker import FuncFormatter, NullLocator
+
+from .parameters import CHN60, PAPER_LOSS_FACTOR, SUPPORTS, FASTENERS, Layer, Track, paper_track
+from .plotting import apply_style, frequency_axes
+from .track import force_ratios
+from .wheel import PAPER_WHEEL, interaction_force
+
+__all__ = ["Explorer", "peak_frequency"]
+
+_plain = FuncFormatter(lambda value, _pos: f"{value:g}")
+
+
+class _CachedBackground(Artist):
+    """Draws the static axes of a figure from a pixel cache.
+
+    The static axes are kept invisible, so the figure itself skips them; this
+    artist, drawn first, renders them once onto the Agg renderer and then only
+    restores those pixels. The cache is rebuilt when the canvas size or dpi
+    changes, when their limits change (pan/zoom) or after :meth:`invalidate`.
+    Renderers without pixel buffers (PDF, SVG) simply get the static axes drawn.
+    """
+
+    def __init__(self, figure, static_axes):
+        super().__init__()
+        self.set_zorder(-1e9)
+        self._static = list(static_axes)
+        self._cache = None
+        self._key = None
+        for ax in self._static:
+            ax.set_visible(False)
+            ax.callbacks.connect("xlim_changed", self.invalidate)
+            ax.callbacks.connect("ylim_changed", self.invalidate)
+
+    def invalidate(self, *_args):
+        self._cache = None
+
+    def _draw_static(self, renderer):
+        for ax in self._static:
+            ax.set_visible(True)
+            try:
+                ax.draw(renderer)
+            finally:
+                ax.set_visible(False)
+
+    def draw(self, renderer):
+        if "draw_path" in vars(renderer):
+            # a layout-only pass (savefig runs one with the draw_* methods replaced by no-ops):
+            # rendering now would cache a blank image
+            return
+        if not hasattr(renderer, "copy_from_bbox"):
+            self._draw_static(renderer)
+            return
+        key = (renderer.width, renderer.height, self.figure.dpi)
+        if self._cache is None or key != self._key:
+            self._draw_static(renderer)
+            self._cache, self._key = renderer.copy_from_bbox(self.figure.bbox), key
+        else:
+            renderer.restore_region(self._cache)
+
+_SUPPORT_OPTIONS = [(SUPPORTS[s]["label"], s) for s in SUPPORTS]
+
+
+def peak_frequency(f: np.ndarray, y: np.ndarray) -> float:
+    """Frequency of the highest value of y, refined by a parabola through the three points around it (Hz)."""
+    i = int(np.argmax(y))
+    if 0 < i < len(y) - 1:
+        y0, y1, y2 = y[i - 1], y[i], y[i + 1]
+        denom = y0 - 2 * y1 + y2
+        if denom < 0 and np.isclose(f[i + 1] - f[i], f[i] - f[i - 1]):
+            shift = 0.5 * (y0 - y2) / denom
+            return float(f[i] + shift * (f[i + 1] - f[i]))
+    return float(f[i])
+
+
+class Explorer:
+    """Interactive explorer of the pad stiffness (Figs. 2 and 5 of the paper).
+
+    Parameters
+    ----------
+    frequencies : array_like, optional
+        Frequency grid in Hz; default 2,000 points from 1 to 600 Hz.
+    wheel : Wheel, optional
+        The wheel for the lower panels; default :data:`railvib_lib.PAPER_WHEEL`.
+
+    Attributes
+    ----------
+    widget : ipywidgets.VBox
+        The whole explorer, to display.
+    figure : matplotlib.figure.Figure
+        Its figure: (left) force transmissibility to the pad and to the
+        infrastructure (Fig. 2); (right) wheel/rail force and transmitted force
+        for 1 um roughness (Fig. 5).
+    controls : dict of str to ipywidgets.Widget
+        ``"pad_stiffness"`` (log slider, MN/m^2, 5-500), ``"support"``
+        (booted sleeper / floating slab preset), ``"mass"`` (rho_l, kg/m),
+        ``"bearing_stiffness"`` (MN/m^2), ``"loss_factor"`` (eta of both
+        layers) and ``"show_references"`` (overlay the paper's rail-pad and
+        super-elastic curves).
+    readout : ipywidgets.HTML
+        The peak frequencies and the lecturer's estimates.
+
+    Notes
+    -----
+    The rail is CHN60 with the assumed E = 2.1e11 Pa and rho = 7850 kg/m^3.
+    """
+
+    def __init__(self, frequencies=None, wheel=PAPER_WHEEL):
+        import ipywidgets as w
+
+        self.f = np.linspace(1.0, 600.0, 2000) if frequencies is None else np.asarray(frequencies, dtype=float)
+        self.wheel = wheel
+        self._updating = False
+        preset = SUPPORTS["booted_sleeper"]
+        style = {"description_width": "170px"}
+        layout = w.Layout(width="480px")
+        self.controls = {
+            "pad_stiffness": w.FloatLogSlider(
+                value=FASTENERS["rail_pad"]["pad"] / 1e6, base=10, min=math.log10(5), max=math.log10(500),
+                step=0.001, readout_format=".1f", description="pad k_p (MN/m²)", style=style, layout=layout,
+                continuous_update=True),
+            "support": w.ToggleButtons(options=_SUPPORT_OPTIONS, value="booted_sleeper", description="support",
+                                       style=style),
+            "mass": w.FloatLogSlider(value=preset["mass"], base=10, min=math.log10(50), max=math.log10(5000),
+                                     step=0.001, readout_format=".0f", description="mass ρ_l (kg/m)", style=style,
+                                     layout=layout),
+            "bearing_stiffness": w.FloatLogSlider(value=preset["bearing"] / 1e6, base=10, min=0, max=math.log10(500),
+                                                  step=0.001, readout_format=".1f", description="bearing k_b (MN/m²)",
+                                                  style=style, layout=layout),
+            "loss_factor": w.FloatSlider(value=PAPER_LOSS_FACTOR, min=0.02, max=0.6, step=0.01, readout_format=".2f",
+                                         description="loss factor η", style=style, layout=layout),
+            "show_references": w.Checkbox(value=True, description="the paper's two fasteners (grey)", indent=False),
+        }
+        self.readout = w.HTML()
+        self._build_figure()
+        for name, control in self.controls.items():
+            control.observe(self._on_support if name == "support" else self._on_change, names="value")
+        self._update()
+
+        from ipywidgets import DOMWidget
+
+        if isinstance(self.figure.canvas, DOMWidget):  # ipympl
+            self._output = None
+            view = self.figure.canvas
+        else:  # inline, Agg, ...: show the figure in an Output refreshed after each change
+            self._output = w.Output()
+            view = self._output
+            self._show_static()
+        self.widget = w.VBox([
+            w.HBox([w.VBox([self.controls[k] for k in ("pad_stiffness", "mass", "bearing_stiffness", "loss_factor")]),
+                    w.VBox([self.controls["support"], self.controls["show_references"], self.readout])]),
+            view,
+        ])
+
+    # ------------------------------------------------------------------ model
+    def track(self) -> Track:
+        """The track the controls describe (CHN60 rail)."""
+        c = self.controls
+        eta = c["loss_factor"].value
+        return Track(CHN60, Layer(c["pad_stiffness"].value * 1e6, eta), c["mass"].value,
+                     Layer(c["bearing_stiffness"].value * 1e6, eta), name="explorer")
+
+    def _curves(self, track: Track) -> dict:
+        pad, bearing = force_ratios(track, self.f)
+        force = np.abs(interaction_force(track, self.wheel, self.f))
+        return {"pad": np.abs(pad), "infrastructure": np.abs(bearing), "wheel_rail": force,
+                "transmitted": force * np.abs(bearing)}
+
+    def peak_frequencies(self) -> dict:
+        """The current peaks and estimates, Hz.
+
+        Returns
+        -------
+        dict
+            ``"pad"``: highest peak of the pad-force transmissibility;
+            ``"infrastructure"``: highest peak of T_F; ``"wheel_rail"``: highest
+            resonance peak of the wheel/rail force above 30 Hz (the coupled
+            wheel-track resonance); ``"pad_estimate"``:
+            sqrt(k_p/m_r)/2pi; ``"mass_spring_estimate"``: sqrt(k_b/rho_l)/2pi.
+        """
+        return dict(self._peaks)
+
+    # ------------------------------------------------------------------ figure
+    def _build_figure(self):
+        """Two panels, each a static axes (ticks, grid, legend, the paper's curves) under a
+        transparent axes holding what the controls move. The static layer is rendered once
+        and cached as pixels (see :class:`_CachedBackground`), so a slider change only
+        redraws a few lines."""
+        import matplotlib.pyplot as plt
+        from ipywidgets import DOMWidget
+
+        apply_style()
+        size = dict(figsize=(9.6, 4.0), layout="constrained")  # 960 px: fits a notebook column
+        with plt.ioff():
+            fig = plt.figure(**size)
+        if isinstance(fig.canvas, DOMWidget):  # ipympl: the canvas is the widget
+            fig.canvas.header_visible = False
+            fig.canvas.toolbar_position = "left"
+        else:  # any other backend: a figure outside pyplot on an Agg canvas, shown through an Output
+            from matplotlib.backends.backend_agg import FigureCanvasAgg
+            from matplotlib.figure import Figure
+
+            plt.close(fig)
+            fig = Figure(**size)
+            FigureCanvasAgg(fig)
+        static = fig.subplots(1, 2)
+        self.figure = fig
+        nan = np.full_like(self.f, np.nan)
+        grey = {"color": "0.6", "linewidth": 1.0}
+        self._ref = {
+            (panel, fastener, q): static[panel].plot(self.f, nan, linestyle="-" if fastener == "rail_pad" else "--",
+                                                     **grey)[0]
+            for panel, qs in ((0, ("pad", "infrastructure")), (1, ("wheel_rail", "transmitted")))
+            for fastener in FASTENERS for q in qs
+        }
+        static[0].axhline(1.0, color="0.5", linewidth=0.8)
+        frequency_axes(static[0], "force transmissibility (–)", fmin=self.f[0], fmax=self.f[-1],
+                       title="through the pad and into the structure (Fig. 2)")
+        frequency_axes(static[1], "force for 1 µm roughness (N)", fmin=self.f[0], fmax=self.f[-1],
+                       title="under a moving wheel, 1 µm roughness (Fig. 5)")
+        static[0].set_ylim(1e-3, 20)
+        static[1].set_ylim(1e-2, 3e3)
+        for ax in static:  # labelled ticks where a lecturer reads frequencies; no minor-tick clutter
+            ax.set_xticks([t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500) if self.f[0] <= t <= self.f[-1]])
+            ax.xaxis.set_major_formatter(_plain)
+            ax.yaxis.set_major_formatter(_plain)
+            ax.xaxis.set_minor_locator(NullLocator())
+            ax.yaxis.set_minor_locator(NullLocator())
+            ax.title.set_y(1.0)  # fixed title position: no search for overlapping tick labels at each draw
+        fig.draw_without_rendering()  # run the constrained layout once ...
+        fig.set_layout_engine("none")  # ... and keep it: the axes never change
+        moving = [fig.add_axes(ax.get_position(), sharex=ax, sharey=ax) for ax in static]
+        for ax in moving:
+            ax.set_axis_off()
+        ax1, ax2 = moving
+        self.axes = (ax1, ax2)
+        self.lines = {
+            "pad": ax1.plot(self.f, nan, color="C0", label="to the pad")[0],
+            "infrastructure": ax1.plot(self.f, nan, color="C3", label="to the infrastructure $T_F$")[0],
+            "wheel_rail": ax2.plot(self.f, nan, color="C0", label="wheel/rail force")[0],
+            "transmitted": ax2.plot(self.f, nan, color="C3", label="force into the infrastructure")[0],
+        }
+        self.markers = {
+            "pad": ax1.plot([], [], "o", color="C0", ms=7)[0],
+            "infrastructure": ax1.plot([], [], "o", color="C3", ms=7)[0],
+            "wheel_rail": ax2.plot([], [], "o", color="C0", ms=7)[0],
+        }
+        self.estimates = {
+            "pad_estimate": ax1.axvline(100, color="C0", linestyle=":", linewidth=1.2, label=r"$\sqrt{k_p/m_r}/2\pi$"),
+            "mass_spring_estimate": ax1.axvline(40, color="C3", linestyle=":", linewidth=1.2,
+                                                label=r"$\sqrt{k_b/\rho_l}/2\pi$"),
+        }
+        ref_handle = self._ref[0, "rail_pad", "pad"]
+        static[0].legend([ref_handle, self.lines["pad"], self.lines["infrastructure"], *self.estimates.values()],
+                         ["paper's rail pad (solid) / super-elastic (dashed)", "to the pad",
+                          "to the infrastructure $T_F$", *(l.get_label() for l in self.estimates.values())],
+                         loc="lower left")
+        static[1].legend([self.lines["wheel_rail"], self.lines["transmitted"]],
+                         ["wheel/rail force", "force into the infrastructure"], loc="lower right")
+        self._background = _CachedBackground(fig, static)
+        fig.add_artist(self._background)
+
+    def _show_static(self):
+        from IPython.display import display
+
+        with self._output:
+            self._output.clear_output(wait=True)
+            display(self.figure)
+
+    # ------------------------------------------------------------------ updates
+    def _on_support(self, change):
+        preset = SUPPORTS[change["new"]]
+        self._updating = True
+        try:
+            self.controls["mass"].value = preset["mass"]
+            self.controls["bearing_stiffness"].value = preset["bearing"] / 1e6
+        finally:
+            self._updating = False
+        self._on_change(None)
+
+    def _on_change(self, _change):
+        if self._updating:
+            return
+        self._update()
+        if self._output is None:
+            self.figure.canvas.draw_idle()  # ipympl: asks the browser to redraw
+        else:
+            self._show_static()  # re-displaying the figure renders it
+
+    def _update(self):
+        track = self.track()
+        curves = self._curves(track)
+        for name, line in self.lines.items():
+            line.set_ydata(curves[name])
+        f = self.f
+        above = f > 30.0
+        peaks = {
+            "pad": peak_frequency(f, curves["pad"]),
+            "infrastructure": peak_frequency(f, curves["infrastructure"]),
+            "wheel_rail": self._highest_resonance(f[above], curves["wheel_rail"][above]),
+            "pad_estimate": math.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * math.pi),
+            "mass_spring_estimate": math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi),
+        }
+        self._peaks = peaks
+        for name in ("pad", "infrastructure", "wheel_rail"):
+            y = np.interp(peaks[name], f, curves[name])
+            self.markers[name].set_data([peaks[name]], [y])
+        for name, line in self.estimates.items():
+            line.set_xdata([peaks[name], peaks[name]])
+        self._update_references()
+        self.readout.value = self._readout_html(peaks)
+
+    @staticmethod
+    def _highest_resonance(f, y) -> float:
+        """The highest interior local maximum (a resonance, not the edge of the grid), Hz; NaN if none."""
+        interior = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])) + 1
+        if not len(interior):
+            return float("nan")
+        i = interior[np.argmax(y[interior])]
+        return peak_frequency(f[i - 1:i + 2], y[i - 1:i + 2])
+
+    def _update_references(self):
+        show = self.controls["show_references"].value
+        support = self.controls["support"].value
+        key = (support, show)
+        if getattr(self, "_ref_key", None) == key:
+            return
+        self._ref_key = key
+        self._background.invalidate()
+        for fastener in FASTENERS:
+            curves = self._curves(paper_track(support, fastener)) if show else None
+            for (panel, fa, q), line in self._ref.items():
+                if fa == fastener:
+                    line.set_visible(show)
+                    if show:
+                        line.set_ydata(curves[q])
+
+    @staticmethod
+    def _readout_html(p: dict) -> str:
+        def off(est, real):
+            return f"{100 * (est / real - 1):+.0f} %"
+
+        return (
+            "<table style='font-family: monospace; font-size: 13px'>"
+            f"<tr><td>pad-force peak</td><td id='pad-peak'><b>{p['pad']:.1f} Hz</b></td>"
+            f"<td>estimate √(k_p/m_r)/2π = {p['pad_estimate']:.1f} Hz ({off(p['pad_estimate'], p['pad'])})</td></tr>"
+            f"<tr><td>T_F peak</td><td id='infrastructure-peak'><b>{p['infrastructure']:.1f} Hz</b></td>"
+            f"<td>estimate √(k_b/ρ_l)/2π = {p['mass_spring_estimate']:.1f} Hz "
+            f"({off(p['mass_spring_estimate'], p['infrastructure'])})</td></tr>"
+            f"<tr><td>wheel/rail peak</td><td id='wheel-rail-peak'><b>{p['wheel_rail']:.1f} Hz</b></td><td></td></tr>"
+            "</table>"
+        )
