@@ -41,6 +41,15 @@ from .wheel import (
     wheel_dynamic_stiffness,
     wheel_receptance,
 )
+from .discrete import (
+    DiscreteTrack,
+    discrete_rail_receptance,
+    free_beam_green,
+    pinned_pinned_frequency,
+    smeared,
+    support_stiffness,
+    timoshenko_wavenumbers,
+)
 
 __version__ = "0.1.0"
 
@@ -71,4 +80,11 @@ __all__ = [
     "contact_receptance",
     "interaction_force",
     "transmitted_force",
+    "DiscreteTrack",
+    "discrete_rail_receptance",
+    "free_beam_green",
+    "pinned_pinned_frequency",
+    "smeared",
+    "support_stiffness",
+    "timoshenko_wavenumbers",
 ]

@@ -55,6 +55,15 @@ class Rail:
         Cross-sectional area A, m^2.
     second_moment : float
         Second moment of area I about the horizontal axis (vertical bending), m^4.
+    shear_modulus : float, optional
+        Shear modulus G, Pa, used only by the Timoshenko beam. Default
+        E / (2 (1 + 0.3)) (Poisson's ratio 0.3).
+    shear_coefficient : float, optional
+        Timoshenko shear coefficient kappa, dimensionless, used only by the
+        Timoshenko beam. Default 0.4, a usual value for a rail in vertical bending.
+    loss_factor : float, optional
+        Loss factor of the rail steel eta_r, applied to E and G (E(1 + i eta_r)).
+        Default 0, which leaves the Euler results of the paper unchanged.
 
     Raises
     ------
@@ -73,6 +82,9 @@ class Rail:
     density: float
     area: float
     second_moment: float
+    shear_modulus: Optional[float] = None
+    shear_coefficient: float = 0.4
+    loss_factor: float = 0.0
 
     def __post_init__(self):
         if not isinstance(self.name, str):
@@ -84,6 +96,11 @@ class Rail:
             ("second_moment", "m^4"),
         ):
             object.__setattr__(self, attr, check_positive(attr, getattr(self, attr), unit))
+        if self.shear_modulus is None:
+            object.__setattr__(self, "shear_modulus", self.youngs_modulus / (2.0 * (1.0 + 0.3)))
+        object.__setattr__(self, "shear_modulus", check_positive("shear_modulus", self.shear_modulus, "Pa"))
+        object.__setattr__(self, "shear_coefficient", check_positive("shear_coefficient", self.shear_coefficient))
+        object.__setattr__(self, "loss_factor", check_non_negative("loss_factor", self.loss_factor))
 
     @property
     def mass_per_length(self) -> float:
@@ -94,6 +111,16 @@ class Rail:
     def bending_stiffness(self) -> float:
         """Bending stiffness E_r I_r, N m^2 (Eq. 1)."""
         return self.youngs_modulus * self.second_moment
+
+    @property
+    def complex_bending_stiffness(self) -> complex:
+        """E_r I_r (1 + i eta_r), N m^2: the bending stiffness with the rail's own damping."""
+        return self.bending_stiffness * (1.0 + 1j * self.loss_factor)
+
+    @property
+    def complex_shear_stiffness(self) -> complex:
+        """kappa G A (1 + i eta_r), N: the Timoshenko shear stiffness with damping."""
+        return self.shear_coefficient * self.shear_modulus * self.area * (1.0 + 1j * self.loss_factor)
 
 
 #: The paper's CHN60 rail (Sect. 3): A = 7.745e-3 m^2, I = 3.217e-5 m^4.
@@ -144,10 +171,10 @@ class Layer:
     label: str = ""
 
     def __post_init__(self):
-        object.__setattr__(self, "stiffness", check_non_negative("stiffness", self.stiffness, "N/m^2"))
+        object.__setattr__(self, "stiffness", check_non_negative("stiffness", self.stiffness, "N/m^2, or N/m for a discrete support"))
         object.__setattr__(self, "loss_factor", check_non_negative("loss_factor", self.loss_factor))
         object.__setattr__(
-            self, "viscous_damping", check_non_negative("viscous_damping", self.viscous_damping, "N s/m^2")
+            self, "viscous_damping", check_non_negative("viscous_damping", self.viscous_damping, "N s/m^2, or N s/m for a discrete support")
         )
         if self.stiffness_function is not None and not callable(self.stiffness_function):
             raise ValueError(

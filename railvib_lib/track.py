@@ -6,6 +6,8 @@ Conventions
 * Downward displacement and force are positive. A damped receptance therefore
   has a non-positive imaginary part.
 * Per rail (half track). Rail: Euler beam; pad, mass and bearing continuous.
+  The rail's own loss factor (``Rail.loss_factor``, default 0 as in the paper)
+  multiplies E_r I_r by (1 + i eta_r).
 
 Misprints in the paper, and what is implemented
 -----------------------------------------------
@@ -99,23 +101,26 @@ def foundation_stiffness(track: Track, f) -> np.ndarray:
     return check_finite_result("the foundation stiffness k_f", _foundation(track, f), f)
 
 
+def _decaying_pair(lam):
+    """The two roots of k^4 = lam with Re k <= 0 (outgoing if Re k = 0), as (k1, k2)."""
+    # k^2 = +-p with p = sqrt(lam). Take the root with Im p <= 0: a passive
+    # foundation has Im k_f >= 0, so Im lam <= 0 and then this is the
+    # principal root; flipping the sign when Im p > 0 only guards against
+    # the sign of a zero imaginary part (undamped track) and leaves the set
+    # {p, -p} unchanged.
+    p = np.sqrt(np.asarray(lam, dtype=complex))
+    p = np.where(p.imag > 0.0, -p, p)
+    s = np.sqrt(p)  # arg s in (-pi/2, 0]
+    return -s, -1j * s  # k1^2 = p, Re k1 < 0;  k2^2 = -p, Re k2 <= 0 (k2 = -i|k2| if 0: outgoing)
+
+
 def _wavenumbers(track: Track, f: np.ndarray):
     """k1, k2 without validation (may contain inf/NaN at undamped singular points)."""
-    ei = track.rail.bending_stiffness
+    ei = track.rail.complex_bending_stiffness
     w2 = (2.0 * np.pi * f) ** 2
     with np.errstate(divide="ignore", invalid="ignore"):
         lam = (track.rail.mass_per_length * w2 - _foundation(track, f)) / ei  # k^4, Eq. (8)
-        # k^2 = +-p with p = sqrt(lam). Take the root with Im p <= 0: a passive
-        # foundation has Im k_f >= 0, so Im lam <= 0 and then this is the
-        # principal root; flipping the sign when Im p > 0 only guards against
-        # the sign of a zero imaginary part (undamped track) and leaves the set
-        # {p, -p} unchanged.
-        p = np.sqrt(lam.astype(complex))
-        p = np.where(p.imag > 0.0, -p, p)
-        s = np.sqrt(p)  # arg s in (-pi/2, 0]
-        k1 = -s  # k1^2 = p,  Re k1 < 0 strictly
-        k2 = -1j * s  # k2^2 = -p, Re k2 <= 0; if 0, k2 = -i|k2|: the outgoing wave
-    return k1, k2
+        return _decaying_pair(lam)
 
 
 def wavenumbers(track: Track, f):
@@ -155,7 +160,7 @@ def wavenumbers(track: Track, f):
 
 
 def _rail_receptance(track: Track, f: np.ndarray, z: np.ndarray) -> np.ndarray:
-    ei = track.rail.bending_stiffness
+    ei = track.rail.complex_bending_stiffness
     k1, k2 = _wavenumbers(track, f)
     if z.ndim:
         k1, k2 = k1[..., None], k2[..., None]

@@ -166,10 +166,24 @@ def test_explorer_in_jupyterlab(workdir, browser):
         page = browser.new_page()
         page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}?token={TOKEN}", timeout=120_000)
         page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
-        page.locator(".jp-Notebook-ExecutionIndicator[data-status='idle']").first.wait_for(timeout=120_000)
-        page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
-        page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
-        check_explorer(page, workdir, "jupyterlab")
+        # the kernel is started and connected when the status bar says so
+        page.locator(".jp-StatusBar-Widget", has_text="Idle").first.wait_for(timeout=120_000)
+        page.wait_for_timeout(1000)
+        try:
+            # as a student would: clear the stored outputs, then run everything
+            page.locator(".lm-MenuBar-itemLabel", has_text="Edit").first.click()
+            page.locator(".lm-Menu-itemLabel", has_text="Clear Outputs of All Cells").first.click()
+            page.get_by_text("Question 3: correct").first.wait_for(state="detached", timeout=30_000)
+            page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
+            page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
+            # the last exercise's solution prints this when every cell has run
+            page.get_by_text("Question 3: correct").first.wait_for(timeout=240_000)
+            page.locator(".jp-Cell").nth(3).scroll_into_view_if_needed()
+            check_explorer(page, workdir, "jupyterlab")
+        except Exception:
+            page.screenshot(path=str(workdir / "jupyterlab_failure.png"))
+            print(f"screenshot: {workdir / 'jupyterlab_failure.png'}\n{log.read_text()[-3000:]}")
+            raise
     finally:
         stop(proc)
     assert (workdir / "jupyterlab_after.png").stat().st_size > 10_000
@@ -184,7 +198,12 @@ def test_explorer_in_voila(workdir, browser):
         wait_for_http(f"tcp:{port}", proc, log, timeout=180)
         page = browser.new_page()
         page.goto(f"http://127.0.0.1:{port}/", timeout=180_000)
-        check_explorer(page, workdir, "voila")
+        try:
+            check_explorer(page, workdir, "voila")
+        except Exception:
+            page.screenshot(path=str(workdir / "voila_failure.png"))
+            print(f"screenshot: {workdir / 'voila_failure.png'}\n{log.read_text()[-3000:]}")
+            raise
     finally:
         stop(proc)
     assert (workdir / "voila_after.png").stat().st_size > 10_000
