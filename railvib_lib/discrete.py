@@ -29,7 +29,7 @@ import numpy as np
 
 from ._validation import as_frequencies, as_positions, check_finite_result, check_positive
 from .parameters import Layer, Rail, Track
-from .track import _decaying_pair
+from .beams import BEAMS, beam_green, check_beam, timoshenko_pair
 
 __all__ = [
     "DiscreteTrack",
@@ -40,9 +40,6 @@ __all__ = [
     "pinned_pinned_frequency",
     "timoshenko_wavenumbers",
 ]
-
-BEAMS = ("euler", "timoshenko")
-
 
 @dataclass(frozen=True)
 class DiscreteTrack:
@@ -101,12 +98,6 @@ class DiscreteTrack:
         return (n - (self.n_sleepers - 1) / 2) * self.spacing
 
 
-def _check_beam(beam: str) -> str:
-    if beam not in BEAMS:
-        raise ValueError(f"beam must be one of {BEAMS}; got beam = {beam!r}.")
-    return beam
-
-
 def support_stiffness(track: DiscreteTrack, f) -> np.ndarray:
     """Dynamic stiffness of one support seen by the rail, N/m.
 
@@ -137,22 +128,7 @@ def timoshenko_wavenumbers(rail: Rail, f):
     """
     f = as_frequencies(f)
     w2 = (2 * np.pi * f) ** 2
-    ei, gak = rail.complex_bending_stiffness, rail.complex_shear_stiffness
-    ra, ri = rail.density * rail.area, rail.density * rail.second_moment
-    a = ei * gak
-    b = w2 * (ei * ra + ri * gak)
-    c = ra * w2 * (ri * w2 - gak)
-    disc = np.sqrt(b * b - 4 * a * c + 0j)
-    # the two roots, each computed without cancellation
-    q = -0.5 * (b + np.where((np.conj(b) * disc).real >= 0, disc, -disc))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        s1, s2 = q / a, c / q
-    roots = []
-    for s in (s1, s2):
-        k = -np.sqrt(s + 0j)
-        k = np.where((k.real == 0) & (k.imag > 0), -k, k)  # undamped propagating wave: the outgoing one
-        roots.append(k)
-    return roots[0], roots[1]
+    return timoshenko_pair(rail, w2, rail.mass_per_length * w2)
 
 
 def free_beam_green(rail: Rail, f, x, beam: str = "euler") -> np.ndarray:
@@ -160,7 +136,7 @@ def free_beam_green(rail: Rail, f, x, beam: str = "euler") -> np.ndarray:
 
     Euler: G(x) = -(e^{-s|x|} + i e^{-i s|x|}) / (4 E I s^3), s = (rho A omega^2 / E I)^{1/4}
     (Cremer & Heckl; Eqs. 9-10 with k_f = 0). Timoshenko: G = A1 e^{k1|x|} + A2 e^{k2|x|}
-    with phi(0+) = 0 and shear force -F/2 at 0+.
+    with phi(0+) = 0 and the shear force -F/2 at 0+.
 
     Parameters
     ----------
@@ -176,29 +152,13 @@ def free_beam_green(rail: Rail, f, x, beam: str = "euler") -> np.ndarray:
     -------
     numpy.ndarray of complex
     """
-    _check_beam(beam)
+    check_beam(beam)
     f = as_frequencies(f)
     if np.any(f <= 0):
         raise ValueError("the free-beam Green's function needs frequencies f > 0 Hz: a free rail has no static "
                          "receptance (it would move as a rigid body).")
-    ax = np.abs(np.asarray(x, dtype=float))
     w2 = (2 * np.pi * f) ** 2
-    m = rail.mass_per_length
-    extra = (None,) * ax.ndim
-    if beam == "euler":
-        ei = rail.complex_bending_stiffness
-        k1, k2 = _decaying_pair(m * w2 / ei)
-        k1, k2 = k1[(...,) + extra], k2[(...,) + extra]
-        c1 = -1.0 / (2.0 * ei * k1 * (k2**2 - k1**2))
-        c2 = -1.0 / (2.0 * ei * k2 * (k1**2 - k2**2))
-        return c1 * np.exp(k1 * ax) + c2 * np.exp(k2 * ax)
-    k1, k2 = timoshenko_wavenumbers(rail, f)
-    gak = rail.complex_shear_stiffness
-    r1, r2 = k1 + m * w2 / (gak * k1), k2 + m * w2 / (gak * k2)  # Phi/W of each wave
-    a1 = 1.0 / (2.0 * m * w2) / (1.0 / k1 - r1 / (r2 * k2))
-    a2 = -a1 * r1 / r2
-    a1, a2, k1, k2 = (v[(...,) + extra] for v in (a1, a2, k1, k2))
-    return a1 * np.exp(k1 * ax) + a2 * np.exp(k2 * ax)
+    return beam_green(rail, w2, rail.mass_per_length * w2, np.abs(np.asarray(x, dtype=float)), beam)
 
 
 def discrete_rail_receptance(track: DiscreteTrack, f, x=None, load_at=0.0, beam: str = "euler",
@@ -233,7 +193,7 @@ def discrete_rail_receptance(track: DiscreteTrack, f, x=None, load_at=0.0, beam:
     """
     if not isinstance(track, DiscreteTrack):
         raise ValueError(f"track must be a DiscreteTrack; got track = {track!r}.")
-    _check_beam(beam)
+    check_beam(beam)
     f = as_frequencies(f)
     if np.any(f <= 0):
         raise ValueError("discrete_rail_receptance needs frequencies f > 0 Hz (the free-beam Green's function "
@@ -294,7 +254,7 @@ def pinned_pinned_frequency(rail: Rail, spacing: float, beam: str = "euler") -> 
     the dispersion relation with k^2 = -(pi/L)^2 (the mode sin(pi x / L) satisfies
     simple supports exactly). Undamped values (the rail's loss factor is ignored).
     """
-    _check_beam(beam)
+    check_beam(beam)
     L = check_positive("spacing", spacing, "m")
     kk = (math.pi / L) ** 2
     ei, m = rail.bending_stiffness, rail.mass_per_length

@@ -34,6 +34,7 @@ import math
 import numpy as np
 
 from ._validation import as_frequencies, as_positions, check_finite_result
+from .beams import beam_green, check_beam, decaying_pair as _decaying_pair
 from .parameters import Track
 
 __all__ = [
@@ -101,19 +102,6 @@ def foundation_stiffness(track: Track, f) -> np.ndarray:
     return check_finite_result("the foundation stiffness k_f", _foundation(track, f), f)
 
 
-def _decaying_pair(lam):
-    """The two roots of k^4 = lam with Re k <= 0 (outgoing if Re k = 0), as (k1, k2)."""
-    # k^2 = +-p with p = sqrt(lam). Take the root with Im p <= 0: a passive
-    # foundation has Im k_f >= 0, so Im lam <= 0 and then this is the
-    # principal root; flipping the sign when Im p > 0 only guards against
-    # the sign of a zero imaginary part (undamped track) and leaves the set
-    # {p, -p} unchanged.
-    p = np.sqrt(np.asarray(lam, dtype=complex))
-    p = np.where(p.imag > 0.0, -p, p)
-    s = np.sqrt(p)  # arg s in (-pi/2, 0]
-    return -s, -1j * s  # k1^2 = p, Re k1 < 0;  k2^2 = -p, Re k2 <= 0 (k2 = -i|k2| if 0: outgoing)
-
-
 def _wavenumbers(track: Track, f: np.ndarray):
     """k1, k2 without validation (may contain inf/NaN at undamped singular points)."""
     ei = track.rail.complex_bending_stiffness
@@ -159,20 +147,16 @@ def wavenumbers(track: Track, f):
     return k1, k2
 
 
-def _rail_receptance(track: Track, f: np.ndarray, z: np.ndarray) -> np.ndarray:
-    ei = track.rail.complex_bending_stiffness
-    k1, k2 = _wavenumbers(track, f)
-    if z.ndim:
-        k1, k2 = k1[..., None], k2[..., None]
-    az = np.abs(z)
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        # Eq. (10) with F = 1; it satisfies X'(0) = 0 and E I X'''(0+) = +F/2.
-        c1 = -1.0 / (2.0 * ei * k1 * (k2**2 - k1**2))
-        c2 = -1.0 / (2.0 * ei * k2 * (k1**2 - k2**2))
-        return c1 * np.exp(k1 * az) + c2 * np.exp(k2 * az)  # Eq. (9), symmetric in z
+def _rail_receptance(track: Track, f: np.ndarray, z: np.ndarray, beam: str = "euler") -> np.ndarray:
+    # Eqs. (9)-(10) with F = 1 (k^4 = q / E I, q = m_r omega^2 - k_f): they satisfy dX/dz(0) = 0 and
+    # E I d3X/dz3(0+) = +F/2. With beam="timoshenko", the same load on a Timoshenko rail.
+    w2 = (2.0 * np.pi * f) ** 2
+    with np.errstate(divide="ignore", invalid="ignore"):
+        q = track.rail.mass_per_length * w2 - _foundation(track, f)
+    return beam_green(track.rail, w2, q, np.abs(z), beam)
 
 
-def rail_receptance(track: Track, f, z=0.0) -> np.ndarray:
+def rail_receptance(track: Track, f, z=0.0, beam: str = "euler") -> np.ndarray:
     """Rail receptance X_r(z)/F for a harmonic point load at z = 0, Eqs. (9)-(10).
 
     Parameters
@@ -183,6 +167,9 @@ def rail_receptance(track: Track, f, z=0.0) -> np.ndarray:
         Frequency in Hz (>= 0), scalar or 1-D. 0 Hz gives the static answer.
     z : float or array_like, optional
         Distance from the load along the rail, m. The response is symmetric in z.
+    beam : {"euler", "timoshenko"}, optional
+        The paper's Euler rail (default), or a Timoshenko rail (beyond the paper:
+        shear deformation and rotary inertia; see notebook 06).
 
     Returns
     -------
@@ -198,9 +185,10 @@ def rail_receptance(track: Track, f, z=0.0) -> np.ndarray:
     jump across the load; the sign in the printed Eq. (6) is a misprint.
     """
     _check_track(track)
+    check_beam(beam)
     f = as_frequencies(f)
     z = as_positions(z)
-    return check_finite_result("the rail receptance", _rail_receptance(track, f, z), f)
+    return check_finite_result("the rail receptance", _rail_receptance(track, f, z, beam), f)
 
 
 def mass_receptance(track: Track, f, z=0.0) -> np.ndarray:

@@ -155,3 +155,41 @@ def test_bad_input():
         rv.discrete_rail_receptance(booted(n=11), [0.0, 10.0])
     with pytest.raises(ValueError, match="shear_coefficient"):
         replace(CHN60, shear_coefficient=0.0)
+
+
+# --------------------------------------------------------------------------- continuous track, Timoshenko rail
+@pytest.mark.parametrize("f", [0.0, 60.0, 300.0, 1500.0])
+def test_continuous_timoshenko_matches_wavenumber_integral(f):
+    """W/F = 1 / (kGA kap^2 (EI kap^2 - rho I w^2) / (kGA + EI kap^2 - rho I w^2) + k_f - rho A w^2)."""
+    track = rv.paper_track("booted_sleeper", "rail_pad")
+    rail = track.rail
+    w2 = (2 * math.pi * f) ** 2
+    kf = complex(rv.foundation_stiffness(track, f))
+    ei, gak = rail.complex_bending_stiffness, rail.complex_shear_stiffness
+    ra, ri = rail.mass_per_length, rail.density * rail.second_moment
+
+    def wf(kap):
+        d2 = gak + ei * kap**2 - ri * w2
+        return 1 / (gak * kap**2 * (ei * kap**2 - ri * w2) / d2 + kf - ra * w2)
+
+    scale = abs((kf - ra * w2) / ei) ** 0.25 + abs(ra * w2 / ei) ** 0.25
+    kmax = 2000 * scale
+    val = sum(unit * integrate.quad(lambda k: part(wf(k)), 0, kmax, limit=4000, points=np.linspace(0.2, 4, 20) * scale,
+                                    epsabs=0, epsrel=1e-11)[0] for part, unit in ((np.real, 1), (np.imag, 1j)))
+    val = (val + 1 / (gak * kmax)) / math.pi  # + tail, W/F -> 1/(kGA kap^2)
+    assert rv.rail_receptance(track, f, beam="timoshenko") == pytest.approx(val, rel=1e-6)
+
+
+def test_continuous_timoshenko_tends_to_euler_with_huge_shear_modulus():
+    t = rv.paper_track("floating_slab", "super_elastic")
+    stiff = rv.Track(replace(t.rail, shear_modulus=t.rail.shear_modulus * 1e6), t.pad, t.mass, t.bearing)
+    f = np.array([0.0, 50.0, 500.0])
+    np.testing.assert_allclose(rv.rail_receptance(stiff, f, beam="timoshenko"), rv.rail_receptance(t, f), rtol=2e-2)
+    assert abs(rv.rail_receptance(stiff, 0.0, beam="timoshenko") / rv.rail_receptance(t, 0.0) - 1) < 1e-5  # static
+
+
+def test_dense_timoshenko_sleepers_tend_to_the_continuous_timoshenko_track():
+    dense = booted(spacing=0.1, n=601)
+    f = np.array([30.0, 150.0, 400.0])
+    np.testing.assert_allclose(rv.discrete_rail_receptance(dense, f, beam="timoshenko"),
+                               rv.rail_receptance(rv.smeared(dense), f, beam="timoshenko"), rtol=2e-3)
