@@ -50,6 +50,15 @@ from .discrete import (
     support_stiffness,
     timoshenko_wavenumbers,
 )
+from .bands import (
+    ISO3095_ROUGHNESS_LIMIT,
+    NOMINAL_THIRD_OCTAVE_CENTRES,
+    band_force_levels,
+    insertion_loss,
+    roughness_band_levels,
+    third_octave_bands,
+    transfer_function,
+)
 
 __version__ = "0.1.0"
 
@@ -87,4 +96,11 @@ __all__ = [
     "smeared",
     "support_stiffness",
     "timoshenko_wavenumbers",
+    "third_octave_bands",
+    "NOMINAL_THIRD_OCTAVE_CENTRES",
+    "ISO3095_ROUGHNESS_LIMIT",
+    "roughness_band_levels",
+    "band_force_levels",
+    "insertion_loss",
+    "transfer_function",
 ]
