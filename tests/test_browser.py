@@ -154,6 +154,24 @@ def check_explorer(page, shots: Path, prefix: str) -> None:
     page.locator(".jupyter-matplotlib").first.scroll_into_view_if_needed()
     page.screenshot(path=str(shots / f"{prefix}_after.png"))
 
+    # and drag the slider's handle with the mouse: the peak follows the new value
+    slider = page.locator(".widget-slider", has_text="pad k_p").first
+    box = slider.locator(".noUi-handle").first.bounding_box()
+    x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
+    page.mouse.move(x, y)
+    page.mouse.down()
+    page.mouse.move(x + 40, y, steps=8)
+    page.mouse.up()
+    deadline = time.time() + 30
+    value = float(slider.locator(".widget-readout").inner_text())
+    while time.time() < deadline and abs(read_peak(page) - expected_pad_peak(value)) > 0.5:
+        page.wait_for_timeout(250)
+        value = float(slider.locator(".widget-readout").inner_text())
+    assert value > 25.0, value  # the handle moved towards stiffer pads
+    assert abs(read_peak(page) - expected_pad_peak(value)) < 0.5, (value, read_peak(page))
+    page.wait_for_timeout(1500)
+    page.screenshot(path=str(shots / f"{prefix}_dragged.png"))
+
 
 def test_explorer_in_jupyterlab(workdir, browser):
     port = free_port()
