@@ -280,8 +280,11 @@ class Explorer:
         fig.add_artist(self._background)
 
     def _show_static(self):
+        from IPython import get_ipython
         from IPython.display import display
 
+        if get_ipython() is None:  # a plain script (tests, benchmarks): nothing to show it in
+            return
         with self._output:
             self._output.clear_output(wait=True)
             display(self.figure)
