@@ -10,6 +10,7 @@ temporary folder. Chromium comes from Debian (``.ci/run`` installs it).
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -133,6 +134,17 @@ def set_pad_stiffness(page, value: float) -> None:
     page.keyboard.press("Enter")
 
 
+@contextlib.contextmanager
+def screenshot_on_failure(page, path: Path, log: Path):
+    """On any failure, keep a screenshot and show the end of the server's log."""
+    try:
+        yield
+    except Exception:
+        page.screenshot(path=str(path))
+        print(f"screenshot: {path}\n{log.read_text()[-3000:]}")
+        raise
+
+
 def check_explorer(page, shots: Path, prefix: str) -> None:
     page.locator(".widget-html-content", has_text="pad-force peak").first.wait_for(timeout=180_000)
     page.locator(".jupyter-matplotlib canvas").first.wait_for(timeout=60_000)
@@ -187,7 +199,7 @@ def test_explorer_in_jupyterlab(workdir, browser):
         # the kernel is started and connected when the status bar says so
         page.locator(".jp-StatusBar-Widget", has_text="Idle").first.wait_for(timeout=120_000)
         page.wait_for_timeout(1000)
-        try:
+        with screenshot_on_failure(page, workdir / "jupyterlab_failure.png", log):
             # as a student would: clear the stored outputs, then run everything
             page.locator(".lm-MenuBar-itemLabel", has_text="Edit").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Clear Outputs of All Cells").first.click()
@@ -198,10 +210,6 @@ def test_explorer_in_jupyterlab(workdir, browser):
             page.get_by_text("Question 3: correct").first.wait_for(timeout=240_000)
             page.locator(".jp-Cell").nth(3).scroll_into_view_if_needed()
             check_explorer(page, workdir, "jupyterlab")
-        except Exception:
-            page.screenshot(path=str(workdir / "jupyterlab_failure.png"))
-            print(f"screenshot: {workdir / 'jupyterlab_failure.png'}\n{log.read_text()[-3000:]}")
-            raise
     finally:
         stop(proc)
     assert (workdir / "jupyterlab_after.png").stat().st_size > 10_000
@@ -216,12 +224,8 @@ def test_explorer_in_voila(workdir, browser):
         wait_for_http(f"tcp:{port}", proc, log, timeout=180)
         page = browser.new_page()
         page.goto(f"http://127.0.0.1:{port}/", timeout=180_000)
-        try:
+        with screenshot_on_failure(page, workdir / "voila_failure.png", log):
             check_explorer(page, workdir, "voila")
-        except Exception:
-            page.screenshot(path=str(workdir / "voila_failure.png"))
-            print(f"screenshot: {workdir / 'voila_failure.png'}\n{log.read_text()[-3000:]}")
-            raise
     finally:
         stop(proc)
     assert (workdir / "voila_after.png").stat().st_size > 10_000
