@@ -207,7 +207,7 @@ def test_explorer_in_jupyterlab(workdir, browser):
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
             # the last exercise's solution prints this when every cell has run
-            page.get_by_text("Question 3: correct").first.wait_for(timeout=240_000)
+            page.get_by_text("Question 3: correct").first.wait_for(state="attached", timeout=240_000)  # in a collapsed cell
             page.locator(".jp-Cell").nth(3).scroll_into_view_if_needed()
             check_explorer(page, workdir, "jupyterlab")
     finally:
