@@ -29,7 +29,7 @@ import numpy as np
 
 from ._validation import as_frequencies, as_positions, check_finite_result, check_positive
 from .parameters import Layer, Rail, Track
-from .beams import BEAMS, beam_green, check_beam, timoshenko_pair
+from .beams import beam_green, check_beam, timoshenko_pair
 
 __all__ = [
     "DiscreteTrack",

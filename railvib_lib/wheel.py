@@ -13,7 +13,6 @@ force acting in the same direction).
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 import numpy as np

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 import pytest
-from scipy import integrate, optimize
+from scipy import integrate
 
 import railvib_lib as rv
 from railvib_lib import CHN60, Layer, Rail, Track, paper_track
