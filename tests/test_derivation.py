@@ -1,0 +1,210 @@
+"""The sympy chain (railvib_lib.derivation) against the hand-written library and independent routes."""
+
+import dataclasses
+
+import numpy as np
+import pytest
+import sympy as sp
+from scipy import integrate
+
+import railvib_lib as rv
+from railvib_lib import derivation as d
+from railvib_lib.symbols import A_r, E_r, F, I_r, X_r, k1, k2, k_b, k_f, k_p, omega, rho_l, rho_r, z
+
+PAPER = [(s, fa) for s in rv.SUPPORTS for fa in rv.FASTENERS]
+F_GRID = np.linspace(0.0, 2000.0, 2001)
+
+
+@pytest.fixture(scope="module")
+def c():
+    return d.chain()
+
+
+@pytest.mark.parametrize("support,fastener", PAPER)
+@pytest.mark.parametrize("name", d.NAMES)
+def test_evaluate_equals_library_on_paper_tracks(name, support, fastener):
+    track = rv.paper_track(support, fastener)
+    f = F_GRID[1:] if name == "interaction_force" else F_GRID
+    lib = {
+        "rail_receptance": lambda: rv.rail_receptance(track, f),
+        "mass_receptance": lambda: rv.mass_receptance(track, f),
+        "pad_force": lambda: rv.force_ratios(track, f)[0],
+        "bearing_force": lambda: rv.force_ratios(track, f)[1],
+        "interaction_force": lambda: rv.interaction_force(track, rv.PAPER_WHEEL, f),
+    }[name]()
+    got = d.evaluate(name, track, f, wheel=rv.PAPER_WHEEL)
+    assert got.shape == f.shape and np.iscomplexobj(got)
+    np.testing.assert_allclose(got, lib, rtol=1e-11, atol=0)
+
+
+def random_tracks(n=25, seed=1):
+    rng = np.random.default_rng(seed)
+    for _ in range(n):
+        eta = rng.uniform(0.01, 0.5)
+        rail = rv.Rail("random", rng.uniform(1.5e11, 2.3e11), rng.uniform(7000, 8000),
+                       rng.uniform(5e-3, 9e-3), rng.uniform(1.5e-5, 4e-5))
+        yield rv.Track(rail, rv.Layer(rng.uniform(5e6, 500e6), eta), rng.uniform(100, 3000),
+                       rv.Layer(rng.uniform(2e6, 100e6), rng.uniform(0.01, 0.5)))
+
+
+@pytest.mark.parametrize("track", list(random_tracks()), ids=lambda t: f"kp{t.pad.stiffness:.3g}")
+def test_evaluate_equals_library_on_random_tracks(track):
+    f = np.linspace(0.5, 3000.0, 900)
+    wheel = rv.Wheel(600.0 + track.mass / 10)
+    np.testing.assert_allclose(d.evaluate("rail_receptance", track, f), rv.rail_receptance(track, f),
+                               rtol=1e-10)
+    np.testing.assert_allclose(d.evaluate("mass_receptance", track, f), rv.mass_receptance(track, f),
+                               rtol=1e-10)
+    pad, bearing = rv.force_ratios(track, f)
+    np.testing.assert_allclose(d.evaluate("bearing_force", track, f), bearing, rtol=1e-10)
+    np.testing.assert_allclose(d.evaluate("pad_force", track, f), pad, rtol=1e-10)
+    np.testing.assert_allclose(d.evaluate("interaction_force", track, f, wheel),
+                               rv.interaction_force(track, wheel, f), rtol=1e-10)
+
+
+def undamped():
+    return rv.Track(rv.CHN60, rv.Layer(100e6), 300.0, rv.Layer(25e6))
+
+
+def test_undamped_track_follows_the_radiation_rule():
+    track = undamped()
+    # avoid the two singular frequencies of k_f (zero and pole) and the cut-on points
+    f = np.array([0.0, 5.0, 20.0, 40.0, 60.0, 80.0, 150.0, 200.0, 300.0, 600.0, 1500.0])
+    got = d.evaluate("rail_receptance", track, f)
+    np.testing.assert_allclose(got, rv.rail_receptance(track, f), rtol=1e-10)
+    # static: the Winkler beam, real and positive (the old principal-root choice gave +2.3e-8 i)
+    ks = 100e6 * 25e6 / 125e6
+    beta = (ks / (4 * rv.CHN60.bending_stiffness)) ** 0.25
+    assert got[0].real == pytest.approx(beta / (2 * ks), rel=1e-12)
+    assert abs(got[0].imag) < 1e-12 * abs(got[0])
+    # nothing grows along the rail: |X(5 m)| <= |X(0)| at every frequency (independent of evaluate's roots:
+    # the library's roots at 5 m, and the chain's kept roots have Re k <= 0)
+    kk1, kk2 = d.chain().root_choice.of_lambda
+    fk = [sp.lambdify(d.lam, e, "numpy") for e in (kk1, kk2)]
+    lam = (track.rail.mass_per_length * (2 * np.pi * f) ** 2 - rv.foundation_stiffness(track, f)) / \
+        track.rail.bending_stiffness
+    lam = lam + 0j
+    for g in fk:
+        assert np.all(g(lam).real <= 1e-15)
+    # an undamped track radiates energy: Im X(0) < 0 where a wave propagates (50-100 Hz and above 225 Hz)
+    assert np.all(got[[4, 5, 8, 9, 10]].imag < 0)
+
+
+def test_root_choice_is_proved(c):
+    assert all(c.root_choice.proof.values()), c.root_choice.proof
+    assert len(c.root_choice.proof) >= 7
+
+
+def test_eq6_comes_from_the_distributional_residual(c):
+    # the delta'' term is the slope condition, the delta term the shear jump (with the load)
+    res = c.bc.residual
+    assert set(res) == {sp.DiracDelta(z, 2), sp.DiracDelta(z)}
+    # the printed Eq. (6) at 0+ has the opposite sign of the derived condition
+    derived = c.eq6[1]
+    printed = d.PRINTED[6][1]
+    assert sp.simplify(derived.lhs + printed.lhs.subs(X_r.diff(z, 3).subs(z, 0),
+                                                       sp.Symbol("X_r'''(0^+)"))) == 0
+
+
+def test_eq10_and_printed_eq10(c):
+    for got, printed in zip(c.eq10, d.PRINTED[10]):
+        assert sp.simplify(got.rhs - printed.rhs) == 0
+    # and the printed Eq. (6), applied to Eq. (9), would give -Eq. (10)
+    right = c.bc.right
+    wrong = [sp.Eq(right.diff(z).subs(z, 0), 0), sp.Eq(-E_r * I_r * right.diff(z, 3).subs(z, 0), F / 2)]
+    sol = sp.solve(wrong, [d.C1, d.C2], dict=True)[0]
+    for printed in d.PRINTED[10]:
+        assert sp.simplify(sol[printed.lhs] + printed.rhs) == 0
+
+
+def test_chain_matches_the_printed_equations(c):
+    for n, got in ((1, c.eq1), (2, c.eq2), (3, c.eq3), (4, c.eq4), (5, c.eq5), (8, c.eq8),
+                   (11, c.eq11), (14, c.eq14), (15, c.eq15), (16, c.eq16), (17, c.eq17)):
+        printed = d.PRINTED[n]
+        assert sp.simplify((got.lhs - got.rhs) - (printed.lhs - printed.rhs)) == 0, n
+
+
+def test_eq14_from_the_free_body_differs_from_a_wrong_sign():
+    # the free-body route would catch a sign slip: flipping the roughness sign breaks the equality
+    got = d.eq14()
+    wrong = sp.Eq(d.M_w * d.x_w.diff(d.t, 2), -d.k_H * (d.x_w - d.x_rc - d.r))
+    assert sp.simplify(got.rhs - wrong.rhs) != 0
+    assert sp.simplify(got.rhs - d.PRINTED[14].rhs) == 0
+
+
+def test_eq12_closed_form_against_quadrature():
+    """Independent route: integrate k_b X_s(z) over z numerically (library X_s), compare with Eq. (12)."""
+    f = np.array([5.0, 30.0, 46.0, 80.0, 150.0, 225.0, 400.0])
+    for support, fastener in PAPER:
+        track = rv.paper_track(support, fastener)
+        got = d.evaluate("bearing_force", track, f)
+        for fi, gi in zip(f, got):
+            kb = track.bearing.dynamic_stiffness(fi)
+            k1v, k2v = rv.wavenumbers(track, fi)
+            length = 40.0 / min(-k1v.real, -k2v.real)
+            edges = np.linspace(0.0, length, 400)
+
+            def part(a, b, fn):
+                return integrate.quad(lambda zz: fn(kb * rv.mass_receptance(track, fi, zz)), a, b)[0]
+
+            re = sum(part(a, b, np.real) for a, b in zip(edges[:-1], edges[1:]))
+            im = sum(part(a, b, np.imag) for a, b in zip(edges[:-1], edges[1:]))
+            assert 2 * (re + 1j * im) == pytest.approx(gi, rel=1e-6), (support, fastener, fi)
+
+
+def test_eq11_lambdified_against_library(c):
+    fn = sp.lambdify((omega, k_p, k_b, rho_l), c.eq11.rhs / X_r, "numpy")
+    f = np.linspace(0, 800, 401)
+    for support, fastener in PAPER:
+        tr = rv.paper_track(support, fastener)
+        ratio = fn(2 * np.pi * f, tr.pad.dynamic_stiffness(f), tr.bearing.dynamic_stiffness(f), tr.mass)
+        zz = np.array([0.0, 1.0, 2.0, 4.0])
+        xs = ratio[:, None] * rv.rail_receptance(tr, f, zz)
+        np.testing.assert_allclose(xs, rv.mass_receptance(tr, f, zz), rtol=1e-12)
+        dens = np.abs(tr.bearing.dynamic_stiffness(f)[:, None] * xs)
+        np.testing.assert_allclose(dens, rv.force_transmissibility_density(tr, f, zz), rtol=1e-12)
+
+
+def test_ei_drops_out_of_eq12(c):
+    assert not c.eq12.bearing.has(E_r) and not c.eq12.bearing.has(I_r)
+    assert sp.simplify(c.eq12.rail_integral_lambda - 1 / (k_f - rho_r * A_r * omega**2)) == 0
+
+
+def _pad_peak(track):
+    f = np.linspace(20.0, 400.0, 38001)
+    return f[np.argmax(rv.pad_force_transmissibility(track, f))]
+
+
+@pytest.mark.parametrize("support,fastener", PAPER)
+def test_two_mass_upper_frequency_is_the_pad_peak(c, support, fastener):
+    track = rv.paper_track(support, fastener)
+    upper = sp.lambdify((k_p, k_b, rho_l, c.two_mass.m_r), c.two_mass.upper)
+    f2 = upper(track.pad.stiffness, track.bearing.stiffness, track.mass, track.rail.mass_per_length) / (2 * np.pi)
+    peak = _pad_peak(track)
+    single = np.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * np.pi)
+    assert f2 == pytest.approx(peak, rel=5e-3)
+    assert single < 0.975 * peak  # the single-mass estimate is low on every paper track
+    # the same from det(K - omega^2 M), numerically, with numpy's eigenvalues
+    K = np.array([[track.pad.stiffness, -track.pad.stiffness],
+                  [-track.pad.stiffness, track.pad.stiffness + track.bearing.stiffness]])
+    M = np.diag([track.rail.mass_per_length, track.mass])
+    w2 = np.sort(np.linalg.eigvals(np.linalg.solve(M, K)).real)
+    assert np.sqrt(w2[1]) / (2 * np.pi) == pytest.approx(f2, rel=1e-12)
+
+
+@pytest.mark.parametrize("factor", [0.25, 4.0])
+def test_pad_peak_does_not_move_with_the_rail_bending_stiffness(factor):
+    track = rv.paper_track("booted_sleeper", "rail_pad")
+    stiffer = dataclasses.replace(track, rail=dataclasses.replace(track.rail,
+                                  youngs_modulus=track.rail.youngs_modulus * factor))
+    assert _pad_peak(stiffer) == pytest.approx(_pad_peak(track), abs=0.02)
+
+
+def test_evaluate_rejects_bad_input():
+    track = rv.paper_track()
+    with pytest.raises(ValueError, match="name"):
+        d.evaluate("receptance", track, 10.0)
+    with pytest.raises(ValueError, match="wheel"):
+        d.evaluate("interaction_force", track, 10.0)
+    with pytest.raises(ValueError, match="frequency"):
+        d.evaluate("rail_receptance", track, -1.0)
