@@ -1,0 +1,59 @@
+"""How the course's notebooks mark their exercises, shared by the student edition and the HTML export.
+
+Cell tags (``cell.metadata.tags``):
+
+* ``answer``: the student's cell, ``answer_K = None``;
+* ``check``: ``_ = check("NN.K", answer_K)``;
+* ``solution``: a markdown cell, the model answer folded in ``<details>``,
+  its code in a ```` ```python ```` fence.
+"""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
+SOLUTION_OPEN = "<details><summary>Solution (click to show)</summary>"
+_FENCE = re.compile(r"```python\n(.*?)```", re.S)
+CHECK_CALL = re.compile(r"""check\(\s*["'](\d\d\.\d+)["']""")
+
+__all__ = ["NOTEBOOK_DIR", "SOLUTION_OPEN", "notebooks", "tags", "is_solution", "is_check",
+           "is_answer", "solution_code", "check_key"]
+
+
+def notebooks(directory=None):
+    """The course's numbered notebooks, sorted (00_index first)."""
+    return sorted(Path(directory or NOTEBOOK_DIR).glob("[0-9][0-9]_*.ipynb"))
+
+
+def tags(cell) -> list:
+    return list(cell.get("metadata", {}).get("tags", []))
+
+
+def _source(cell) -> str:
+    src = cell.get("source", "")
+    return "".join(src) if isinstance(src, list) else src
+
+
+def is_solution(cell) -> bool:
+    return "solution" in tags(cell)
+
+
+def is_check(cell) -> bool:
+    return cell.get("cell_type") == "code" and "check" in tags(cell)
+
+
+def is_answer(cell) -> bool:
+    return cell.get("cell_type") == "code" and "answer" in tags(cell)
+
+
+def solution_code(cell) -> str:
+    """The code of a solution cell (the python fences inside its <details>, joined)."""
+    return "\n".join(block.rstrip() for block in _FENCE.findall(_source(cell))) + "\n"
+
+
+def check_key(cell):
+    """The exercise key ``"NN.K"`` a check cell checks, or None."""
+    m = CHECK_CALL.search(_source(cell))
+    return m.group(1) if m else None

@@ -1,0 +1,49 @@
+"""The course as HTML, solutions folded: ``python -m railvib_lib.export --out DIR``.
+
+Each notebook is converted with nbconvert's HTML exporter (the ``lab``
+template). A solution is a markdown cell holding a ``<details>`` element, so in
+the HTML it stays folded until the reader clicks "Solution (click to show)",
+as it does in JupyterLab, Voila and on GitHub.
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import nbformat
+
+from .coursefiles import NOTEBOOK_DIR, notebooks
+
+__all__ = ["export_html"]
+
+
+def export_html(out_dir, source_dir=None) -> list:
+    """Write one HTML page per notebook into ``out_dir``; return their paths."""
+    from nbconvert import HTMLExporter
+
+    exporter = HTMLExporter(template_name="lab")
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for path in notebooks(source_dir or NOTEBOOK_DIR):
+        nb = nbformat.read(path, as_version=4)
+        body, _ = exporter.from_notebook_node(nb, resources={"metadata": {"name": path.stem}})
+        body = body.replace('.ipynb"', '.html"')  # links between the pages
+        target = out / (path.stem + ".html")
+        target.write_text(body, encoding="utf-8")
+        written.append(target)
+    return written
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m railvib_lib.export", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True, help="folder for the HTML pages")
+    args = parser.parse_args(argv)
+    written = export_html(args.out)
+    print(f"wrote {len(written)} HTML pages into {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,76 @@
+"""Write the student edition of the course: ``python -m railvib_lib.student --out DIR``.
+
+The student edition has every notebook, with the solution cells removed and the
+outputs of the check cells cleared, next to a copy of ``railvib_lib`` so that the
+notebooks run from DIR. Students work there, so the committed, tested notebooks
+stay as they are.
+"""
+
+from __future__ import annotations
+
+import argparse
+import shutil
+from pathlib import Path
+
+import nbformat
+
+from .coursefiles import NOTEBOOK_DIR, is_check, is_solution, notebooks
+
+__all__ = ["student_notebook", "write_student_edition"]
+
+README = """# railvib: student edition
+
+Work in these notebooks; they are yours to change and save. Open them with
+
+    python -m jupyter lab
+
+from this folder (install the course's requirements first: `python -m pip install -r
+requirements.txt` in the course repository). Each exercise has an answer cell
+(`answer_K = None`): replace `None` with your answer and run the check cell below it.
+The check tells you "correct" or gives a hint; it never shows the answer.
+"""
+
+
+def student_notebook(nb):
+    """A copy of notebook ``nb`` (nbformat node) without solutions and with check outputs cleared."""
+    out = nbformat.from_dict(nb)
+    cells = []
+    for cell in out.cells:
+        if is_solution(cell):
+            continue
+        if is_check(cell):
+            cell.outputs = []
+            cell.execution_count = None
+        cells.append(cell)
+    out.cells = cells
+    return out
+
+
+def write_student_edition(out_dir, source_dir=None) -> list:
+    """Write the student edition into ``out_dir``; return the notebook paths written."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for path in notebooks(source_dir or NOTEBOOK_DIR):
+        nb = nbformat.read(path, as_version=4)
+        target = out / path.name
+        nbformat.write(student_notebook(nb), target)
+        written.append(target)
+    package = Path(__file__).resolve().parent
+    shutil.copytree(package, out / "railvib_lib", dirs_exist_ok=True,
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
+    (out / "README.md").write_text(README)
+    return written
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m railvib_lib.student", description=__doc__.splitlines()[0])
+    parser.add_argument("--out", required=True, help="folder to write the student edition into")
+    args = parser.parse_args(argv)
+    written = write_student_edition(args.out)
+    print(f"wrote {len(written)} notebooks and railvib_lib into {args.out}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,38 @@
+"""The course's HTML export folds every solution in a <details> element."""
+
+import html
+import re
+import subprocess
+import sys
+
+import nbformat
+
+from railvib_lib.coursefiles import SOLUTION_OPEN, is_solution, notebooks, solution_code
+
+
+def _plain(fragment: str) -> str:
+    return html.unescape(re.sub(r"<[^>]+>", "", fragment))
+
+
+def test_export_folds_solutions(tmp_path):
+    subprocess.run([sys.executable, "-m", "railvib_lib.export", "--out", str(tmp_path)], check=True,
+                   capture_output=True)
+    n_solutions = 0
+    for path in notebooks():
+        page = (tmp_path / (path.stem + ".html")).read_text(encoding="utf-8")
+        nb = nbformat.read(path, as_version=4)
+        solutions = [c for c in nb.cells if is_solution(c)]
+        n_solutions += len(solutions)
+        folded = re.findall(r"<details>.*?</details>", page, flags=re.S)
+        assert len([f for f in folded if "Solution (click to show)" in f]) == len(solutions), path.name
+        outside = _plain(re.sub(r"<details>.*?</details>", "", page, flags=re.S))
+        inside = _plain("".join(folded))
+        for cell in solutions:
+            assert "".join(cell.source).startswith(SOLUTION_OPEN)
+            for line in solution_code(cell).splitlines():
+                line = line.strip()
+                if len(line) > 12 and not line.startswith("#"):
+                    assert line in inside, (path.name, line)
+                if re.match(r"answer_\d+\s*=", line):
+                    assert line not in outside, f"{path.name}: solution line shown unfolded: {line}"
+    assert n_solutions >= 28
