@@ -1,0 +1,80 @@
+"""Solutions stay folded in a real browser: JupyterLab and Voila, in Debian's headless Chromium.
+
+A student opening a full notebook sees each exercise's "Solution (click to show)" closed, with its code
+hidden, and the code appears only after a click. Uses the server and browser helpers of test_browser.
+"""
+
+from __future__ import annotations
+
+import shutil
+import sys
+
+import nbformat
+import pytest
+
+from railvib_lib.coursefiles import is_solution, notebooks, solution_code
+from test_browser import TOKEN, browser, free_port, screenshot_on_failure, start_server, stop, wait_for_http  # noqa: F401
+
+NOTEBOOK = next(p for p in notebooks() if p.name.startswith("01_"))
+
+
+@pytest.fixture
+def workdir(tmp_path):
+    (tmp_path / "nb").mkdir()
+    shutil.copy(NOTEBOOK, tmp_path / "nb" / NOTEBOOK.name)
+    return tmp_path
+
+
+def _first_solution_line():
+    nb = nbformat.read(NOTEBOOK, as_version=4)
+    cells = [c for c in nb.cells if is_solution(c)]
+    line = next(ln.strip() for ln in solution_code(cells[0]).splitlines() if ln.strip().startswith("answer_"))
+    return len(cells), line
+
+
+def check_folded(page, n_solutions, line):
+    summaries = page.locator("details > summary", has_text="Solution (click to show)")
+    summaries.first.wait_for(timeout=180_000)
+    assert summaries.count() == n_solutions
+    details = page.locator("details", has=page.locator("summary", has_text="Solution (click to show)"))
+    assert all(details.nth(i).get_attribute("open") is None for i in range(details.count()))
+    code = details.first.locator("pre").first
+    assert not code.is_visible(), "a solution's code is visible before the click"
+    summaries.first.scroll_into_view_if_needed()
+    summaries.first.click()
+    code.wait_for(state="visible", timeout=10_000)
+    assert line in code.inner_text()
+
+
+def test_solutions_folded_in_jupyterlab(workdir, browser):  # noqa: F811
+    n, line = _first_solution_line()
+    port = free_port()
+    proc, log = start_server(
+        [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+         f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.", "--LabApp.news_url=",
+         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--allow-root"], workdir, "jupyterlab")
+    try:
+        wait_for_http(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", proc, log)
+        page = browser.new_page()
+        page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}?token={TOKEN}", timeout=120_000)
+        page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
+        with screenshot_on_failure(page, workdir / "jupyterlab_solutions.png", log):
+            check_folded(page, n, line)
+    finally:
+        stop(proc)
+
+
+def test_solutions_folded_in_voila(workdir, browser):  # noqa: F811
+    n, line = _first_solution_line()
+    port = free_port()
+    proc, log = start_server(
+        [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", NOTEBOOK.name],
+        workdir, "voila")
+    try:
+        wait_for_http(f"tcp:{port}", proc, log, timeout=180)
+        page = browser.new_page()
+        page.goto(f"http://127.0.0.1:{port}/", timeout=180_000)
+        with screenshot_on_failure(page, workdir / "voila_solutions.png", log):
+            check_folded(page, n, line)
+    finally:
+        stop(proc)
