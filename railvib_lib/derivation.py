@@ -40,7 +40,8 @@ __all__ = [
     "PRINTED", "lagrangian", "eq1_eq2", "harmonic", "eq11", "eq3_eq4", "eq5_eq6", "eq7_eq8",
     "root_choice", "eq9", "eq10", "point_receptance", "eq12", "eq13", "two_mass_frequencies",
     "eq14", "eq15", "wheel_receptance", "eq16", "eq17", "chain", "evaluate", "NAMES",
-    "lam", "M_w", "M_B", "k_ps", "c_ps", "k_H", "x_w", "r", "X_w", "R", "alpha_w", "alpha_r",
+    "lam", "M_w", "M_B", "k_ps", "c_ps", "k_H", "x_w", "x_rc", "r", "X_w", "X_rc", "R",
+    "alpha_w", "alpha_r",
     "alpha_c", "F_b", "F_pad", "T_F",
 ]
 

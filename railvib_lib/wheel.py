@@ -76,8 +76,12 @@ class Wheel:
         )
 
 
-#: The paper's wheel (Sect. 4): M_w = 700 kg, bogie 800 kg, primary suspension
-#: 9.35e5 N/m and 2.5e5 N s/m, k_H = 1140 MN/m.
+#: The paper's wheel (Sect. 4): M_w = 700 kg, bogie M_B = 800 kg, primary suspension
+#: k_ps = 9.35e5 N/m and c_ps = 2.5e5 N s/m, k_H = 1140 MN/m. The paper is ambiguous
+#: here: it calls the vehicle above the primary suspension a static load, yet gives the
+#: bogie and suspension. This is the reading that uses every parameter given (a free
+#: bogie on the suspension, notebook 04's reading B); ``Wheel(700.0)`` is the other
+#: (the wheel alone). At 100 Hz they differ by about 23 % in |alpha^w|.
 PAPER_WHEEL = Wheel(
     mass=700.0, bogie_mass=800.0, suspension_stiffness=9.35e5, suspension_damping=2.5e5, contact_stiffness=1.14e9
 )
@@ -94,7 +98,7 @@ def _wheel_stiffness(wheel: Wheel, f: np.ndarray) -> np.ndarray:
     ks = np.asarray(wheel.suspension_stiffness + 1j * w * wheel.suspension_damping, dtype=complex)  # suspension
     kb = np.asarray(-wheel.bogie_mass * w**2, dtype=complex)  # the bogie, a free mass above it
     with np.errstate(divide="ignore", invalid="ignore"):
-        # the suspension in series with the bogie: 1/K = 1/K_s + 1/K_B (0 if either is absent)
+        # the suspension in series with the bogie: 1/K = 1/K_ps + 1/K_B (0 if either is absent)
         series = np.where(ks * kb == 0, 0.0, ks * kb / (ks + kb))
     return series - wheel.mass * w**2
 
@@ -102,7 +106,7 @@ def _wheel_stiffness(wheel: Wheel, f: np.ndarray) -> np.ndarray:
 def wheel_dynamic_stiffness(wheel: Wheel, f) -> np.ndarray:
     """Dynamic stiffness of the wheel at the contact point, 1/alpha^w, N/m.
 
-    K_w = -M_w omega^2 + K_s K_B / (K_s + K_B), with K_s = k_s + i omega c_s
+    K_w = -M_w omega^2 + K_ps K_B / (K_ps + K_B), with K_ps = k_ps + i omega c_ps
     the primary suspension and K_B = -M_B omega^2 the bogie: the suspension and
     the bogie in series act as a dynamic stiffness attached to the wheel mass.
 
