@@ -1,15 +1,24 @@
 """The pad-stiffness explorer: ipywidgets controls over Figs. 2 and 5.
 
 A lecturer drags the pad stiffness from a stiff rail pad (100 MN/m^2) to a
-super-elastic fastener (20 MN/m^2) and the pad peak slides from about 200 Hz
-to about 100 Hz; the force into the structure and the wheel/rail force under a
+super-elastic fastener (20 MN/m^2) and the pad peak slides from about 225 Hz
+to about 102 Hz; the force into the structure and the wheel/rail force under a
 1 um roughness change with it.
+
+The pad peak is the *upper* natural frequency of a two-mass system per metre:
+the rail mass m_r on the pad k_p, over the sleeper or slab rho_l on the bearing
+k_b (:func:`two_mass_natural_frequencies`, from the derivation chain). In that
+mode the sleeper moves against the rail (X_s/X_r < 0), so the pad is squeezed
+from both sides and the frequency is above the single-mass sqrt(k_p/m_r)/2pi,
+which holds the sleeper still. The rail's bending stiffness E_r I_r plays no
+part: it drops out of the total pad and bearing forces (Eq. 12).
 
 Works under any matplotlib backend. With ipympl (``%matplotlib widget``) the
 figure's canvas is itself a widget and is placed in the container; with any
 other backend (inline, Agg) the figure is shown in an ``ipywidgets.Output``
 that is refreshed after each change. Artists are updated with ``set_data``;
-the figure is never rebuilt.
+the figure is never rebuilt. :func:`static_figure` draws the same curves once,
+as a plain figure, for reading without a kernel.
 """
 
 from __future__ import annotations
@@ -25,7 +34,12 @@ from .plotting import apply_style, frequency_axes
 from .track import force_ratios
 from .wheel import PAPER_WHEEL, interaction_force
 
-__all__ = ["Explorer", "peak_frequency"]
+__all__ = ["Explorer", "peak_frequency", "two_mass_natural_frequencies", "curves", "track_peaks",
+           "static_figure", "as_image", "DEFAULT_FREQUENCIES"]
+
+#: The explorer's frequency grid: 2,000 points from 1 to 600 Hz.
+DEFAULT_FREQUENCIES = np.linspace(1.0, 600.0, 2000)
+DEFAULT_FREQUENCIES.flags.writeable = False
 
 _plain = FuncFormatter(lambda value, _pos: f"{value:g}")
 
@@ -92,6 +106,217 @@ def peak_frequency(f: np.ndarray, y: np.ndarray) -> float:
     return float(f[i])
 
 
+_TWO_MASS = None
+
+
+def _two_mass_functions():
+    """(lower, upper) natural frequencies in rad/s as numeric functions of (k_p, k_b, rho_l, m_r).
+
+    Lambdified once, on first use, from the derivation chain's two-mass step
+    (:func:`railvib_lib.derivation.two_mass_frequencies` of ``chain().eq12``).
+    """
+    global _TWO_MASS
+    if _TWO_MASS is None:
+        import sympy as sp
+
+        from . import derivation
+        from .symbols import k_b, k_p, rho_l
+
+        two_mass = derivation.two_mass_frequencies(derivation.chain().eq12)
+        args = (k_p, k_b, rho_l, two_mass.m_r)
+        _TWO_MASS = tuple(sp.lambdify(args, e, "math") for e in (two_mass.lower, two_mass.upper))
+    return _TWO_MASS
+
+
+def two_mass_natural_frequencies(track: Track) -> tuple:
+    """Undamped natural frequencies of the two-mass system behind Eq. (12), Hz.
+
+    The rail mass m_r = rho_r A_r on the pad k_p, over the sleeper or slab rho_l
+    on the bearing k_b, all per metre of rail, with the layers' real static
+    stiffnesses. The rail's bending stiffness does not enter: it drops out of
+    the total pad and bearing forces.
+
+    Parameters
+    ----------
+    track : Track
+        The layered track.
+
+    Returns
+    -------
+    tuple of float
+        (lower, upper), Hz. The upper one is where the pad force peaks (the
+        sleeper moving against the rail); the lower one is near the T_F peak
+        (rail and sleeper moving together on the bearing). NaN if the mass
+        layer has no mass.
+    """
+    lower, upper = _two_mass_functions()
+    args = (track.pad.stiffness, track.bearing.stiffness, track.mass, track.rail.mass_per_length)
+    try:
+        return lower(*args) / (2 * math.pi), upper(*args) / (2 * math.pi)
+    except (ZeroDivisionError, ValueError):
+        return float("nan"), float("nan")
+
+
+def curves(track: Track, f=None, wheel=PAPER_WHEEL) -> dict:
+    """The explorer's four curves for one track.
+
+    Parameters
+    ----------
+    track : Track
+        The layered track.
+    f : array_like, optional
+        Frequencies in Hz; default :data:`DEFAULT_FREQUENCIES`.
+    wheel : Wheel, optional
+        The wheel of the right panel.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        ``"pad"`` |F_pad|/F and ``"infrastructure"`` T_F = |F_b|/F (Fig. 2);
+        ``"wheel_rail"`` the wheel/rail force and ``"transmitted"`` the force
+        into the infrastructure, N, for a 1 um roughness (Fig. 5).
+    """
+    f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
+    pad, bearing = force_ratios(track, f)
+    force = np.abs(interaction_force(track, wheel, f))
+    return {"pad": np.abs(pad), "infrastructure": np.abs(bearing), "wheel_rail": force,
+            "transmitted": force * np.abs(bearing)}
+
+
+def _highest_resonance(f, y) -> float:
+    """The highest interior local maximum (a resonance, not the edge of the grid), Hz; NaN if none."""
+    interior = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])) + 1
+    if not len(interior):
+        return float("nan")
+    i = interior[np.argmax(y[interior])]
+    return peak_frequency(f[i - 1:i + 2], y[i - 1:i + 2])
+
+
+def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dict:
+    """The peaks and the one-line estimates the explorer shows, for any track, Hz.
+
+    Parameters
+    ----------
+    track : Track
+        The layered track.
+    f : array_like, optional
+        Frequencies in Hz; default :data:`DEFAULT_FREQUENCIES` (the explorer's grid).
+    wheel : Wheel, optional
+        The wheel for the wheel/rail resonance.
+    curves_ : dict, optional
+        The :func:`curves` of this track on ``f``, if already computed.
+
+    Returns
+    -------
+    dict
+        As :meth:`Explorer.peak_frequencies`.
+    """
+    f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
+    c = curves(track, f, wheel) if curves_ is None else curves_
+    above = f > 30.0
+    _lower, upper = two_mass_natural_frequencies(track)
+    return {
+        "pad": peak_frequency(f, c["pad"]),
+        "infrastructure": peak_frequency(f, c["infrastructure"]),
+        "wheel_rail": _highest_resonance(f[above], c["wheel_rail"][above]),
+        "pad_estimate": math.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * math.pi),
+        "two_mass_estimate": upper,
+        "mass_spring_estimate": math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi),
+    }
+
+
+def _track(rail, kp, mass, kb, eta, name="") -> Track:
+    return Track(rail, Layer(kp, eta), mass, Layer(kb, eta), name=name)
+
+
+def static_figure(pads=(100e6, 20e6), support="booted_sleeper", f=None, wheel=PAPER_WHEEL,
+                  rail=CHN60, loss_factor=PAPER_LOSS_FACTOR):
+    """The explorer's figure for a few pad stiffnesses at once, drawn once (no widgets).
+
+    For reading without a kernel (GitHub, the HTML export): the same curves as
+    :class:`Explorer`, one line style per pad (solid, dashed, dash-dotted),
+    dots at the peaks, and at each pad the single-mass estimate
+    sqrt(k_p/m_r)/2pi (dotted) and the two-mass estimate (dash-dotted, grey).
+
+    Parameters
+    ----------
+    pads : sequence of float
+        Pad stiffnesses k_p, N/m^2; default the paper's rail pad and super-elastic fastener.
+    support : {"booted_sleeper", "floating_slab"}
+        The paper's support (rho_l, k_b).
+    f : array_like, optional
+        Frequencies in Hz; default :data:`DEFAULT_FREQUENCIES`.
+    wheel : Wheel, optional
+    rail : Rail, optional
+        Default CHN60 with the assumed E = 2.1e11 Pa, rho = 7850 kg/m^3.
+    loss_factor : float, optional
+        Of both layers; default the paper's 0.25.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        On an Agg canvas, outside pyplot (so it is the same under any backend);
+        show it with :func:`as_image`.
+    """
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    apply_style()
+    f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
+    preset = SUPPORTS[support]
+    fig = Figure(figsize=(9.6, 4.0), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax1, ax2 = fig.subplots(1, 2)
+    styles = ("-", "--", "-.", ":")
+    ax1.axhline(1.0, color="0.5", linewidth=0.8)
+    for i, kp in enumerate(pads):
+        track = _track(rail, kp, preset["mass"], preset["bearing"], loss_factor)
+        c = curves(track, f, wheel)
+        p = track_peaks(track, f, wheel, curves_=c)
+        ls = styles[i % len(styles)]
+        tag = f"$k_p$ = {kp / 1e6:g} MN/m²"
+        ax1.plot(f, c["pad"], "C0", linestyle=ls, label=f"to the pad, {tag}")
+        ax1.plot(f, c["infrastructure"], "C3", linestyle=ls, label=f"to the infrastructure $T_F$, {tag}")
+        ax2.plot(f, c["wheel_rail"], "C0", linestyle=ls, label=f"wheel/rail force, {tag}")
+        ax2.plot(f, c["transmitted"], "C3", linestyle=ls, label=f"into the infrastructure, {tag}")
+        for ax, name in ((ax1, "pad"), (ax1, "infrastructure"), (ax2, "wheel_rail")):
+            if np.isfinite(p[name]):
+                ax.plot([p[name]], [np.interp(p[name], f, c[name])], "o", ms=6,
+                        color="C0" if name != "infrastructure" else "C3")
+        ax1.axvline(p["pad_estimate"], color="C0", linestyle=":", linewidth=1.2,
+                    label=r"$\sqrt{k_p/m_r}/2\pi$" if i == 0 else None)
+        ax1.axvline(p["two_mass_estimate"], color="0.3", linestyle="-.", linewidth=1.0,
+                    label="two-mass, upper (undamped)" if i == 0 else None)
+    frequency_axes(ax1, "force transmissibility (–)", fmin=f[0], fmax=f[-1],
+                   title=f"through the pad and into the structure (Fig. 2), {preset['label']}")
+    frequency_axes(ax2, "force for 1 µm roughness (N)", fmin=f[0], fmax=f[-1],
+                   title="under a moving wheel, 1 µm roughness (Fig. 5)")
+    ax1.set_ylim(1e-3, 20)
+    ax2.set_ylim(1e-2, 3e3)
+    for ax in (ax1, ax2):
+        ax.set_xticks([t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500) if f[0] <= t <= f[-1]])
+        ax.xaxis.set_major_formatter(_plain)
+        ax.yaxis.set_major_formatter(_plain)
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.yaxis.set_minor_locator(NullLocator())
+    handles, labels = ax1.get_legend_handles_labels()
+    order = sorted(range(len(labels)), key=lambda j: labels[j].startswith(("$", "two")))  # estimates last
+    ax1.legend([handles[j] for j in order], [labels[j] for j in order], loc="lower left", fontsize=7)
+    ax2.legend(loc="lower right", fontsize=7)
+    return fig
+
+
+def as_image(fig, dpi=100):
+    """A figure as an ``IPython.display.Image`` (PNG): a plain image in any notebook, HTML or GitHub."""
+    import io
+
+    from IPython.display import Image
+
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    return Image(data=buf.getvalue(), format="png")
+
+
 class Explorer:
     """Interactive explorer of the pad stiffness (Figs. 2 and 5 of the paper).
 
@@ -101,6 +326,10 @@ class Explorer:
         Frequency grid in Hz; default 2,000 points from 1 to 600 Hz.
     wheel : Wheel, optional
         The wheel for the lower panels; default :data:`railvib_lib.PAPER_WHEEL`.
+    rail : Rail, optional
+        The rail; default :data:`railvib_lib.CHN60` (with the assumed
+        E = 2.1e11 Pa and rho = 7850 kg/m^3). Change its Young's modulus to see
+        that the pad peak does not depend on the rail's bending.
 
     Attributes
     ----------
@@ -122,13 +351,20 @@ class Explorer:
     Notes
     -----
     The rail is CHN60 with the assumed E = 2.1e11 Pa and rho = 7850 kg/m^3.
+    The figure marks two estimates of the pad peak: sqrt(k_p/m_r)/2pi (the rail
+    bouncing on the pad over a sleeper held still; dotted) and the upper natural
+    frequency of the two-mass system rail/pad/sleeper/bearing (dash-dotted).
+    The second is the peak (undamped): in that mode the sleeper moves against
+    the rail, which is why the first is low. The rail's bending is not the reason:
+    E_r I_r drops out of the total forces.
     """
 
-    def __init__(self, frequencies=None, wheel=PAPER_WHEEL):
+    def __init__(self, frequencies=None, wheel=PAPER_WHEEL, rail=CHN60):
         import ipywidgets as w
 
-        self.f = np.linspace(1.0, 600.0, 2000) if frequencies is None else np.asarray(frequencies, dtype=float)
+        self.f = DEFAULT_FREQUENCIES.copy() if frequencies is None else np.asarray(frequencies, dtype=float)
         self.wheel = wheel
+        self.rail = rail
         self._updating = False
         preset = SUPPORTS["booted_sleeper"]
         style = {"description_width": "170px"}
@@ -176,14 +412,11 @@ class Explorer:
         """The track the controls describe (CHN60 rail)."""
         c = self.controls
         eta = c["loss_factor"].value
-        return Track(CHN60, Layer(c["pad_stiffness"].value * 1e6, eta), c["mass"].value,
-                     Layer(c["bearing_stiffness"].value * 1e6, eta), name="explorer")
+        return _track(self.rail, c["pad_stiffness"].value * 1e6, c["mass"].value,
+                      c["bearing_stiffness"].value * 1e6, eta, name="explorer")
 
     def _curves(self, track: Track) -> dict:
-        pad, bearing = force_ratios(track, self.f)
-        force = np.abs(interaction_force(track, self.wheel, self.f))
-        return {"pad": np.abs(pad), "infrastructure": np.abs(bearing), "wheel_rail": force,
-                "transmitted": force * np.abs(bearing)}
+        return curves(track, self.f, self.wheel)
 
     def peak_frequencies(self) -> dict:
         """The current peaks and estimates, Hz.
@@ -194,8 +427,20 @@ class Explorer:
             ``"pad"``: highest peak of the pad-force transmissibility;
             ``"infrastructure"``: highest peak of T_F; ``"wheel_rail"``: highest
             resonance peak of the wheel/rail force above 30 Hz (the coupled
-            wheel-track resonance); ``"pad_estimate"``:
-            sqrt(k_p/m_r)/2pi; ``"mass_spring_estimate"``: sqrt(k_b/rho_l)/2pi.
+            wheel-track resonance); ``"pad_estimate"``: sqrt(k_p/m_r)/2pi, the
+            rail on the pad over a sleeper held still; ``"two_mass_estimate"``:
+            the upper undamped natural frequency of the rail m_r on the pad k_p
+            over the sleeper or slab rho_l on the bearing k_b (real static
+            stiffnesses, :func:`two_mass_natural_frequencies`), which is the pad
+            peak to within the damping's shift; ``"mass_spring_estimate"``:
+            sqrt(k_b/rho_l)/2pi.
+
+        Notes
+        -----
+        sqrt(k_p/m_r)/2pi is low because in the pad mode the sleeper moves
+        against the rail (X_s/X_r is about -0.21 for the paper's booted sleeper
+        and rail pad), not because of the rail's bending: E_r I_r drops out of
+        the pad and bearing forces, so the peak does not move with E_r.
         """
         return dict(self._peaks)
 
@@ -266,6 +511,8 @@ class Explorer:
         }
         self.estimates = {
             "pad_estimate": ax1.axvline(100, color="C0", linestyle=":", linewidth=1.2, label=r"$\sqrt{k_p/m_r}/2\pi$"),
+            "two_mass_estimate": ax1.axvline(110, color="0.3", linestyle="-.", linewidth=1.0,
+                                             label="two-mass, upper (undamped)"),
             "mass_spring_estimate": ax1.axvline(40, color="C3", linestyle=":", linewidth=1.2,
                                                 label=r"$\sqrt{k_b/\rho_l}/2\pi$"),
         }
@@ -311,35 +558,21 @@ class Explorer:
 
     def _update(self):
         track = self.track()
-        curves = self._curves(track)
+        c = self._curves(track)
         for name, line in self.lines.items():
-            line.set_ydata(curves[name])
+            line.set_ydata(c[name])
         f = self.f
-        above = f > 30.0
-        peaks = {
-            "pad": peak_frequency(f, curves["pad"]),
-            "infrastructure": peak_frequency(f, curves["infrastructure"]),
-            "wheel_rail": self._highest_resonance(f[above], curves["wheel_rail"][above]),
-            "pad_estimate": math.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * math.pi),
-            "mass_spring_estimate": math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi),
-        }
+        peaks = track_peaks(track, f, self.wheel, curves_=c)
         self._peaks = peaks
         for name in ("pad", "infrastructure", "wheel_rail"):
-            y = np.interp(peaks[name], f, curves[name])
+            y = np.interp(peaks[name], f, c[name])
             self.markers[name].set_data([peaks[name]], [y])
         for name, line in self.estimates.items():
             line.set_xdata([peaks[name], peaks[name]])
         self._update_references()
         self.readout.value = self._readout_html(peaks)
 
-    @staticmethod
-    def _highest_resonance(f, y) -> float:
-        """The highest interior local maximum (a resonance, not the edge of the grid), Hz; NaN if none."""
-        interior = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])) + 1
-        if not len(interior):
-            return float("nan")
-        i = interior[np.argmax(y[interior])]
-        return peak_frequency(f[i - 1:i + 2], y[i - 1:i + 2])
+    _highest_resonance = staticmethod(_highest_resonance)
 
     def _update_references(self):
         show = self.controls["show_references"].value
@@ -350,7 +583,7 @@ class Explorer:
         self._ref_key = key
         self._background.invalidate()
         for fastener in FASTENERS:
-            curves = self._curves(paper_track(support, fastener)) if show else None
+            curves = self._curves(paper_track(support, fastener, rail=self.rail)) if show else None
             for (panel, fa, q), line in self._ref.items():
                 if fa == fastener:
                     line.set_visible(show)
@@ -360,12 +593,16 @@ class Explorer:
     @staticmethod
     def _readout_html(p: dict) -> str:
         def off(est, real):
-            return f"{100 * (est / real - 1):+.0f} %"
+            return f"{100 * (est / real - 1):+.1f} %"
 
         return (
             "<table style='font-family: monospace; font-size: 13px'>"
             f"<tr><td>pad-force peak</td><td id='pad-peak'><b>{p['pad']:.1f} Hz</b></td>"
-            f"<td>estimate √(k_p/m_r)/2π = {p['pad_estimate']:.1f} Hz ({off(p['pad_estimate'], p['pad'])})</td></tr>"
+            f"<td>two-mass (upper) = {p['two_mass_estimate']:.1f} Hz "
+            f"({off(p['two_mass_estimate'], p['pad'])})</td></tr>"
+            f"<tr><td></td><td></td>"
+            f"<td>sleeper held still √(k_p/m_r)/2π = {p['pad_estimate']:.1f} Hz "
+            f"({off(p['pad_estimate'], p['pad'])})</td></tr>"
             f"<tr><td>T_F peak</td><td id='infrastructure-peak'><b>{p['infrastructure']:.1f} Hz</b></td>"
             f"<td>estimate √(k_b/ρ_l)/2π = {p['mass_spring_estimate']:.1f} Hz "
             f"({off(p['mass_spring_estimate'], p['infrastructure'])})</td></tr>"

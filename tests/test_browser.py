@@ -4,8 +4,8 @@ Each test copies the explorer notebook to a temporary folder, starts a server on
 a free localhost port, runs the notebook, checks that the widgets render (and
 no "Error displaying widget"), types a pad stiffness of 20 MN/m^2 into the
 slider's readout, checks that the peak readout moves to the frequency the
-library computes on a fine grid, and saves screenshots in the test's
-temporary folder. Chromium comes from Debian (``.ci/run`` installs it).
+library computes on a fine grid (with the two-mass estimate beside it), and
+saves screenshots in the test's temporary folder. Chromium comes from Debian (``.ci/run`` installs it).
 """
 
 from __future__ import annotations
@@ -36,6 +36,9 @@ CHROMIUM_ARGS = [
 NOTEBOOK = Path(__file__).parent.parent / "notebooks" / "05_pad_stiffness_explorer.ipynb"
 TOKEN = "railvib-test-token"
 PEAK = re.compile(r"pad-force peak\s*([0-9.]+)\s*Hz")
+TWO_MASS = re.compile(r"two-mass \(upper\) = ([0-9.]+)\s*Hz")
+#: printed by the last exercise's check cell of the committed notebook (every answer is None)
+LAST_OUTPUT = "Exercise 05.4: not answered yet"
 
 
 def expected_pad_peak(kp_mn: float) -> float:
@@ -124,6 +127,13 @@ def read_peak(page) -> float:
     return float(match.group(1))
 
 
+def read_two_mass(page) -> float:
+    text = page.locator(".widget-html-content", has_text="pad-force peak").first.inner_text()
+    match = TWO_MASS.search(text)
+    assert match, text
+    return float(match.group(1))
+
+
 def set_pad_stiffness(page, value: float) -> None:
     """Type a value into the pad slider's readout, as a student would."""
     slider = page.locator(".widget-slider", has_text="pad k_p").first
@@ -161,6 +171,8 @@ def check_explorer(page, shots: Path, prefix: str) -> None:
     while time.time() < deadline and abs(read_peak(page) - target) > 0.5:
         page.wait_for_timeout(250)
     assert abs(read_peak(page) - target) < 0.5, (read_peak(page), target)
+    # the readout's two-mass estimate sits beside the peak (within 0.5 %)
+    assert abs(read_two_mass(page) / target - 1) < 0.005, (read_two_mass(page), target)
     page.wait_for_timeout(1500)  # let ipympl repaint the canvas
     assert "Error displaying widget" not in page.content()
     page.locator(".jupyter-matplotlib").first.scroll_into_view_if_needed()
@@ -203,11 +215,11 @@ def test_explorer_in_jupyterlab(workdir, browser):
             # as a student would: clear the stored outputs, then run everything
             page.locator(".lm-MenuBar-itemLabel", has_text="Edit").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Clear Outputs of All Cells").first.click()
-            page.get_by_text("Question 3: correct").first.wait_for(state="detached", timeout=30_000)
+            page.get_by_text(LAST_OUTPUT).first.wait_for(state="detached", timeout=30_000)
             page.locator(".lm-MenuBar-itemLabel", has_text="Run").first.click()
             page.locator(".lm-Menu-itemLabel", has_text="Run All Cells").first.click()
-            # the last exercise's solution prints this when every cell has run
-            page.get_by_text("Question 3: correct").first.wait_for(state="attached", timeout=240_000)  # in a collapsed cell
+            # the last exercise's check prints this when (nearly) every cell has run
+            page.get_by_text(LAST_OUTPUT).first.wait_for(state="attached", timeout=240_000)
             page.locator(".jp-Cell").nth(3).scroll_into_view_if_needed()
             check_explorer(page, workdir, "jupyterlab")
     finally:

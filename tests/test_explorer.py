@@ -112,3 +112,107 @@ def test_figure_renders_the_static_layer_and_the_lines(explorer, tmp_path):
     fresh = np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
     assert np.array_equal(first, cached) and np.array_equal(cached, fresh)
     assert drawn > 20_000  # ticks, labels, legend and grid, not only the curves
+
+
+PAPER_TRACKS = [(s, f) for s in ("booted_sleeper", "floating_slab") for f in ("rail_pad", "super_elastic")]
+
+
+def set_track(explorer, support, fastener):
+    """Set the explorer's controls to one of the paper's tracks, as a lecturer would."""
+    c = explorer.controls
+    c["support"].value = support
+    c["mass"].value = rv.SUPPORTS[support]["mass"]
+    c["bearing_stiffness"].value = rv.SUPPORTS[support]["bearing"] / 1e6
+    c["loss_factor"].value = 0.25
+    c["pad_stiffness"].value = rv.FASTENERS[fastener]["pad"] / 1e6
+
+
+def eigen_frequencies(track):
+    """Natural frequencies of rail mass / pad / sleeper mass / bearing from numpy (free bodies typed here), Hz."""
+    from scipy.linalg import eigh
+
+    kp, kb = track.pad.stiffness, track.bearing.stiffness
+    K = np.array([[kp, -kp], [-kp, kp + kb]])
+    M = np.diag([track.rail.mass_per_length, track.mass])
+    return np.sqrt(eigh(K, M, eigvals_only=True)) / (2 * np.pi)
+
+
+@pytest.mark.parametrize("support, fastener", PAPER_TRACKS)
+def test_two_mass_estimate_is_the_pad_peak(explorer, support, fastener):
+    set_track(explorer, support, fastener)
+    p = explorer.peak_frequencies()
+    track = rv.paper_track(support, fastener)
+    # within 0.5 % of the pad-force peak of the full, damped model on a 0.005 Hz grid
+    assert p["two_mass_estimate"] == pytest.approx(fine_peak(track, rv.pad_force_transmissibility), rel=0.005)
+    # the upper eigenvalue of the two-mass system, computed independently of the sympy chain
+    assert p["two_mass_estimate"] == pytest.approx(eigen_frequencies(track)[1], rel=1e-9)
+    # the single-mass estimate stays as it was, and is low
+    assert p["pad_estimate"] == pytest.approx(np.sqrt(track.pad.stiffness / rv.CHN60.mass_per_length) / (2 * np.pi))
+    assert p["pad_estimate"] < p["two_mass_estimate"]
+    # shown in the readout and as a marker line in the figure
+    assert "two-mass" in explorer.readout.value
+    assert f"{p['two_mass_estimate']:.1f} Hz" in explorer.readout.value
+    assert explorer.estimates["two_mass_estimate"].get_xdata()[0] == pytest.approx(p["two_mass_estimate"])
+    set_track(explorer, "booted_sleeper", "rail_pad")
+
+
+def test_the_brief_numbers():
+    """Undamped upper frequencies vs the peaks, as the course states them."""
+    from railvib_lib.explorer import two_mass_natural_frequencies
+
+    upper = {(s, f): two_mass_natural_frequencies(rv.paper_track(s, f))[1] for s, f in PAPER_TRACKS}
+    assert round(upper["booted_sleeper", "rail_pad"], 2) == 224.67
+    assert round(upper["booted_sleeper", "super_elastic"], 1) == 102.2
+    assert round(upper["floating_slab", "rail_pad"], 1) == 210.3
+    assert round(upper["floating_slab", "super_elastic"], 1) == 94.1
+
+
+@pytest.mark.parametrize("factor", [0.25, 4.0])
+def test_the_pad_peak_does_not_depend_on_the_rails_bending(explorer, factor):
+    from dataclasses import replace
+
+    set_track(explorer, "booted_sleeper", "super_elastic")
+    base = explorer.peak_frequencies()
+    other = Explorer(rail=replace(rv.CHN60, youngs_modulus=factor * rv.CHN60.youngs_modulus))
+    set_track(other, "booted_sleeper", "super_elastic")
+    p = other.peak_frequencies()
+    assert p["two_mass_estimate"] == base["two_mass_estimate"]
+    assert p["pad"] == pytest.approx(base["pad"], abs=1e-6)
+    assert p["infrastructure"] == pytest.approx(base["infrastructure"], abs=1e-6)
+    # the change did reach the model: the rail's receptance and the wheel/rail force depend on E_r
+    assert not np.isclose(abs(rv.rail_receptance(other.track(), 200.0)),
+                          abs(rv.rail_receptance(explorer.track(), 200.0)), rtol=1e-3, atol=0)
+    assert not np.allclose(other.lines["wheel_rail"].get_ydata(), explorer.lines["wheel_rail"].get_ydata())
+    set_track(explorer, "booted_sleeper", "rail_pad")
+
+
+def test_the_mass_moves_the_peak_and_the_two_mass_estimate_but_not_sqrt_kp_over_mr(explorer):
+    set_track(explorer, "booted_sleeper", "rail_pad")
+    seen = []
+    for mass in (150.0, 300.0, 1000.0, 3000.0):
+        explorer.controls["mass"].value = mass
+        seen.append(explorer.peak_frequencies())
+    pads = [p["pad"] for p in seen]
+    assert np.all(np.diff(pads) < 0) and pads[0] - pads[-1] > 30  # heavier: lower, by tens of Hz
+    for p in seen:
+        assert p["two_mass_estimate"] == pytest.approx(p["pad"], rel=0.005)
+    assert np.ptp([p["pad_estimate"] for p in seen]) == 0
+    set_track(explorer, "booted_sleeper", "rail_pad")
+
+
+def test_static_figure_shows_the_explorers_curves_at_the_two_pads():
+    from railvib_lib.explorer import DEFAULT_FREQUENCIES, as_image, static_figure, track_peaks
+
+    fig = static_figure(pads=(100e6, 20e6), support="booted_sleeper")
+    left, right = fig.axes
+    lines = {line.get_label(): line for line in left.get_lines()}
+    for fastener, kp in (("rail_pad", 100), ("super_elastic", 20)):
+        track = rv.paper_track("booted_sleeper", fastener)
+        np.testing.assert_allclose(lines[f"to the pad, $k_p$ = {kp} MN/m²"].get_ydata(),
+                                   rv.pad_force_transmissibility(track, DEFAULT_FREQUENCIES))
+        xs = {line.get_xdata()[0] for line in left.get_lines() if line.get_linestyle() == "-."
+              and len(line.get_xdata()) == 2}
+        assert any(x == pytest.approx(track_peaks(track)["two_mass_estimate"]) for x in xs)
+    assert len(right.get_lines()) >= 4
+    image = as_image(fig)
+    assert image.data[:8] == b"\x89PNG\r\n\x1a\n" and len(image.data) > 50_000
