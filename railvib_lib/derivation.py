@@ -176,8 +176,7 @@ def eq5_eq6(eq3):
         (the delta-part of Eq. (3) with the trial solution, collected by the
         order of the delta); ``trial`` (the trial solution).
     """
-    eq5 = sp.Eq(eq3.lhs.subs(sp.DiracDelta(z), 0) - 0, 0)
-    eq5 = sp.Eq(sp.expand(eq5.lhs), 0)
+    eq5 = sp.Eq(sp.expand(eq3.lhs), 0)  # for z != 0 the load term delta(z) is zero
     H = sp.Heaviside
     right = C1 * sp.exp(k1 * z) + C2 * sp.exp(k2 * z)
     trial = H(z) * right + H(-z) * right.subs(z, -z)
@@ -329,14 +328,15 @@ def eq12(eq9_, eq10_, eq11_, eq4_, eq8_):
 
 
 def eq13(eq12_):
-    """Eq. (13), T_F = |F_b|/F, from the closed form of Eq. (12) for real (undamped) layers.
+    """Eq. (13), T_F = |F_b|/F, from the closed form of Eq. (12), and its single-mass limit.
 
     Returns
     -------
     SimpleNamespace
-        ``eq13`` (``Eq(T_F, |F_b/F|)``); ``undamped`` (F_b/F with real k_p, k_b);
-        ``single_mass`` (the limit m_r -> 0, k_p -> oo: k_b/(k_b - rho_l omega^2));
-        ``crossing`` (the omega where the single-mass |T_F| = 1 above resonance).
+        ``eq13`` (``Eq(T_F, |F_b/F|)``); ``single_mass`` (the limit m_r -> 0,
+        k_p -> oo: k_b/(k_b - rho_l omega^2)); ``crossing`` (the omega where the
+        single-mass |T_F| = 1 above resonance, for a real k_b); ``k_b_real`` (that
+        real, positive k_b symbol).
     """
     ratio = eq12_.bearing
     single = sp.limit(sp.limit(ratio, eq12_.m_r, 0), k_p, sp.oo)
