@@ -193,8 +193,8 @@ def eq5_eq6(eq3):
     # slope = 2 E I X'(0+), shear = 2 E I X'''(0+) - F: check, then state them as Eq. (6)
     assert sp.simplify(slope - 2 * E_r * I_r * d1) == 0
     assert sp.simplify(shear - (2 * E_r * I_r * d3 - F)) == 0
-    Xp = sp.Symbol("X_r'(0^+)")
-    Xppp = sp.Symbol("X_r'''(0^+)")
+    Xp = sp.Symbol("X_{r}'(0^{+})")
+    Xppp = sp.Symbol("X_{r}'''(0^{+})")
     eq6 = (sp.Eq(Xp, 0), sp.Eq(E_r * I_r * Xppp, F / 2))
     return SimpleNamespace(eq5=eq5, eq6=eq6, residual=coeffs, trial=trial, right=right,
                            conditions=(sp.Eq(d1, 0), sp.Eq(E_r * I_r * d3, F / 2)))

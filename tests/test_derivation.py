@@ -103,7 +103,7 @@ def test_eq6_comes_from_the_distributional_residual(c):
     derived = c.eq6[1]
     printed = d.PRINTED[6][1]
     assert sp.simplify(derived.lhs + printed.lhs.subs(X_r.diff(z, 3).subs(z, 0),
-                                                       sp.Symbol("X_r'''(0^+)"))) == 0
+                                                       sp.Symbol("X_{r}'''(0^{+})"))) == 0
 
 
 def test_eq10_and_printed_eq10(c):
