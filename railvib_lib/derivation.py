@@ -312,6 +312,7 @@ def eq12(eq9_, eq10_, eq11_, eq4_, eq8_):
                                                    k2: -sp.Symbol("a2", positive=True)})) == 0
     rail_integral = sp.factor(sp.simplify(2 * half_integral / F))
     after = sp.simplify(rail_integral.subs(k2, sp.I * k1))
+    # only k1^4 is left, so any fourth root of lambda will do here: the root choice does not matter
     after = sp.simplify(after.subs(k1, lam**sp.Rational(1, 4)))
     after = sp.simplify(after.subs(lam, eq8_.rhs))
     ratio = eq11_.rhs / X_r  # X_s / X_r
@@ -333,13 +334,13 @@ def eq13(eq12_):
     Returns
     -------
     SimpleNamespace
-        ``eq13`` (``Eq(T_F, |F_b/F|)``); ``single_mass`` (the limit m_r -> 0,
-        k_p -> oo: k_b/(k_b - rho_l omega^2)); ``crossing`` (the omega where the
-        single-mass |T_F| = 1 above resonance, for a real k_b); ``k_b_real`` (that
-        real, positive k_b symbol).
+        ``eq13`` (``Eq(T_F, |F_b/F|)``); ``single_mass`` (the limit of a massless
+        rail, m_r -> 0, whatever the pad: k_b/(k_b - rho_l omega^2)); ``crossing``
+        (the omega where the single-mass |T_F| = 1 above resonance, for a real k_b);
+        ``k_b_real`` (that real, positive k_b symbol).
     """
     ratio = eq12_.bearing
-    single = sp.limit(sp.limit(ratio, eq12_.m_r, 0), k_p, sp.oo)
+    single = sp.factor(sp.limit(ratio, eq12_.m_r, 0))  # k_p cancels: the pad does not matter
     kb_r = sp.Symbol("k_b", positive=True)
     single_real = single.subs(k_b, kb_r)
     crossing = [s for s in sp.solve(sp.Eq(-single_real, 1), omega) if s.is_positive]
