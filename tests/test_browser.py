@@ -98,6 +98,35 @@ def stop(proc: subprocess.Popen) -> None:
         proc.kill()
 
 
+@contextlib.contextmanager
+def jupyterlab(workdir: Path, notebook: str):
+    """JupyterLab serving workdir/nb; yields (page url of the notebook, server log)."""
+    port = free_port()
+    proc, log = start_server(
+        [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
+         f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.", "--LabApp.news_url=",
+         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--allow-root"], workdir, "jupyterlab")
+    try:
+        wait_for_http(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", proc, log)
+        yield f"http://127.0.0.1:{port}/lab/tree/{notebook}?token={TOKEN}", log
+    finally:
+        stop(proc)
+
+
+@contextlib.contextmanager
+def voila(workdir: Path, notebook: str):
+    """Voila serving workdir/nb/notebook; yields (page url, server log)."""
+    port = free_port()
+    proc, log = start_server(
+        [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", notebook],
+        workdir, "voila")
+    try:
+        wait_for_http(f"tcp:{port}", proc, log, timeout=180)
+        yield f"http://127.0.0.1:{port}/", log
+    finally:
+        stop(proc)
+
+
 @pytest.fixture
 def workdir(tmp_path):
     (tmp_path / "nb").mkdir()
@@ -198,15 +227,9 @@ def check_explorer(page, shots: Path, prefix: str) -> None:
 
 
 def test_explorer_in_jupyterlab(workdir, browser):
-    port = free_port()
-    proc, log = start_server(
-        [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
-         f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.", "--LabApp.news_url=",
-         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--allow-root"], workdir, "jupyterlab")
-    try:
-        wait_for_http(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", proc, log)
+    with jupyterlab(workdir, NOTEBOOK.name) as (url, log):
         page = browser.new_page()
-        page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}?token={TOKEN}", timeout=120_000)
+        page.goto(url, timeout=120_000)
         page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
         # the kernel is started and connected when the status bar says so
         page.locator(".jp-StatusBar-Widget", has_text="Idle").first.wait_for(timeout=120_000)
@@ -222,22 +245,13 @@ def test_explorer_in_jupyterlab(workdir, browser):
             page.get_by_text(LAST_OUTPUT).first.wait_for(state="attached", timeout=240_000)
             page.locator(".jp-Cell").nth(3).scroll_into_view_if_needed()
             check_explorer(page, workdir, "jupyterlab")
-    finally:
-        stop(proc)
     assert (workdir / "jupyterlab_after.png").stat().st_size > 10_000
 
 
 def test_explorer_in_voila(workdir, browser):
-    port = free_port()
-    proc, log = start_server(
-        [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", NOTEBOOK.name],
-        workdir, "voila")
-    try:
-        wait_for_http(f"tcp:{port}", proc, log, timeout=180)
+    with voila(workdir, NOTEBOOK.name) as (url, log):
         page = browser.new_page()
-        page.goto(f"http://127.0.0.1:{port}/", timeout=180_000)
+        page.goto(url, timeout=180_000)
         with screenshot_on_failure(page, workdir / "voila_failure.png", log):
             check_explorer(page, workdir, "voila")
-    finally:
-        stop(proc)
     assert (workdir / "voila_after.png").stat().st_size > 10_000

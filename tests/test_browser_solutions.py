@@ -7,13 +7,12 @@ hidden, and the code appears only after a click. Uses the server and browser hel
 from __future__ import annotations
 
 import shutil
-import sys
 
 import nbformat
 import pytest
 
 from railvib_lib.coursefiles import is_solution, notebooks, solution_code
-from test_browser import TOKEN, browser, free_port, screenshot_on_failure, start_server, stop, wait_for_http  # noqa: F401
+from test_browser import browser, jupyterlab, screenshot_on_failure, voila  # noqa: F401
 
 NOTEBOOK = next(p for p in notebooks() if p.name.startswith("01_"))
 
@@ -48,33 +47,18 @@ def check_folded(page, n_solutions, line):
 
 def test_solutions_folded_in_jupyterlab(workdir, browser):  # noqa: F811
     n, line = _first_solution_line()
-    port = free_port()
-    proc, log = start_server(
-        [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
-         f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.", "--LabApp.news_url=",
-         "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--allow-root"], workdir, "jupyterlab")
-    try:
-        wait_for_http(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", proc, log)
+    with jupyterlab(workdir, NOTEBOOK.name) as (url, log):
         page = browser.new_page()
-        page.goto(f"http://127.0.0.1:{port}/lab/tree/{NOTEBOOK.name}?token={TOKEN}", timeout=120_000)
+        page.goto(url, timeout=120_000)
         page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
         with screenshot_on_failure(page, workdir / "jupyterlab_solutions.png", log):
             check_folded(page, n, line)
-    finally:
-        stop(proc)
 
 
 def test_solutions_folded_in_voila(workdir, browser):  # noqa: F811
     n, line = _first_solution_line()
-    port = free_port()
-    proc, log = start_server(
-        [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", NOTEBOOK.name],
-        workdir, "voila")
-    try:
-        wait_for_http(f"tcp:{port}", proc, log, timeout=180)
+    with voila(workdir, NOTEBOOK.name) as (url, log):
         page = browser.new_page()
-        page.goto(f"http://127.0.0.1:{port}/", timeout=180_000)
+        page.goto(url, timeout=180_000)
         with screenshot_on_failure(page, workdir / "voila_solutions.png", log):
             check_folded(page, n, line)
-    finally:
-        stop(proc)
