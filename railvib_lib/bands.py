@@ -8,8 +8,9 @@
 * :func:`band_force_levels`: the force into the structure (or the wheel/rail
   force) per band, dB re 1 N.
 * :func:`insertion_loss`: per band, 10 log10 of the band-integrated |F_b/R|^2
-  of a reference track over that of the track (ISO/TS 14837-5 style: a dB
-  spectrum against a reference). Positive = better isolation.
+  of a reference track over that of the track: a dB spectrum against a
+  reference track, the usual way to state what a measure gains. Positive =
+  better isolation.
 
 Within each band the roughness is taken as white (constant spectral density
 in frequency), so a band level of the roughness and the band average of the

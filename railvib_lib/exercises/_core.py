@@ -48,6 +48,10 @@ class Exercise:
         For a design: ``property(answer) -> (ok, message)``.
     rtol : float
         Relative tolerance of a numeric answer.
+    atol : float
+        Absolute tolerance of a numeric answer, in its unit (e.g. 0.1 for a level in
+        dB, where a relative tolerance would depend on the size of the level). An
+        answer passes if it is within ``atol + rtol * |expected|``.
     unit : str
         Unit of a numeric answer, for the messages.
     hint : str
@@ -63,6 +67,7 @@ class Exercise:
     wrong: tuple = ()
     property: Optional[Callable[[Any], tuple]] = None
     rtol: float = 1e-2
+    atol: float = 0.0
     unit: str = ""
     hint: str = ""
     extra: dict = field(default_factory=dict, compare=False)
@@ -79,20 +84,21 @@ class Exercise:
             raise ValueError(f"exercise {self.key}: a design exercise needs a property, and only a design has one.")
         if self.kind != "design" and self.expected is None:
             raise ValueError(f"exercise {self.key}: a {self.kind} exercise needs an expected value.")
-        if self.rtol <= 0:
-            raise ValueError(f"rtol must be > 0; got rtol = {self.rtol!r} for {self.key}.")
+        if self.rtol < 0 or self.atol < 0 or self.rtol == self.atol == 0:
+            raise ValueError(f"the tolerances must be >= 0 and not both 0; got rtol = {self.rtol!r}, "
+                             f"atol = {self.atol!r} for {self.key}.")
 
 
 EXERCISES: dict = {}
 
 
 def register(key, level, kind, title, *, expected=None, solution, wrong=(), property=None,
-             rtol=1e-2, unit="", hint="", **extra):
+             rtol=1e-2, atol=0.0, unit="", hint="", **extra):
     """Add an exercise to the course's registry (used by the ``_nbNN`` modules)."""
     if key in EXERCISES:
         raise ValueError(f"exercise {key} is registered twice.")
-    ex = Exercise(key, level, kind, title, expected, solution, tuple(wrong), property, rtol, unit, hint,
-                  dict(extra))
+    ex = Exercise(key, level, kind, title, expected, solution, tuple(wrong), property, rtol, atol, unit,
+                  hint, dict(extra))
     EXERCISES[key] = ex
     return ex
 
@@ -168,7 +174,7 @@ def _judge(ex: Exercise, answer) -> tuple:
         return False, f"expected a number{' in ' + ex.unit if ex.unit else ''}, got {answer!r}"
     if a.shape != e.shape:
         return False, f"expected {'one number' if e.ndim == 0 else f'an array of shape {e.shape}'}"
-    return bool(np.allclose(a, e, rtol=ex.rtol, atol=0.0)), ""
+    return bool(np.allclose(a, e, rtol=ex.rtol, atol=ex.atol)), ""
 
 
 def check(key, answer) -> bool:
