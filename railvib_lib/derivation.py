@@ -42,7 +42,7 @@ __all__ = [
     "eq14", "eq15", "wheel_receptance", "eq16", "eq17", "chain", "evaluate", "NAMES",
     "lam", "M_w", "M_B", "k_ps", "c_ps", "k_H", "x_w", "x_rc", "r", "X_w", "X_rc", "R",
     "alpha_w", "alpha_r",
-    "alpha_c", "F_b", "F_pad", "T_F",
+    "alpha_c", "F_b", "F_pad", "T_F", "slope_0", "shear_0",
 ]
 
 # symbols of the later steps (the track's symbols are in railvib_lib.symbols)
@@ -60,6 +60,9 @@ alpha_w, alpha_r, alpha_c = sp.symbols("alpha^w alpha^r alpha^c")
 F_b, F_pad, T_F = sp.Symbol("F_b"), sp.Symbol("F_pad"), sp.Symbol("T_F")
 
 _E = sp.exp(sp.I * omega * t)
+# the slope X_r'(0+) and the third derivative X_r'''(0+) just right of the load (Eq. 6)
+slope_0 = sp.Symbol("X_{r}'(0^{+})")
+shear_0 = sp.Symbol("X_{r}'''(0^{+})")
 
 #: The equations as printed in the paper, typed once, misprints included.
 PRINTED = {
@@ -193,9 +196,7 @@ def eq5_eq6(eq3):
     # slope = 2 E I X'(0+), shear = 2 E I X'''(0+) - F: check, then state them as Eq. (6)
     assert sp.simplify(slope - 2 * E_r * I_r * d1) == 0
     assert sp.simplify(shear - (2 * E_r * I_r * d3 - F)) == 0
-    Xp = sp.Symbol("X_{r}'(0^{+})")
-    Xppp = sp.Symbol("X_{r}'''(0^{+})")
-    eq6 = (sp.Eq(Xp, 0), sp.Eq(E_r * I_r * Xppp, F / 2))
+    eq6 = (sp.Eq(slope_0, 0), sp.Eq(E_r * I_r * shear_0, F / 2))
     return SimpleNamespace(eq5=eq5, eq6=eq6, residual=coeffs, trial=trial, right=right,
                            conditions=(sp.Eq(d1, 0), sp.Eq(E_r * I_r * d3, F / 2)))
 
@@ -271,13 +272,15 @@ def eq9(eq7):
     return sp.Eq(X_r, rhs)
 
 
-def eq10(eq9_, eq6_conditions):
+def eq10(eq9_, eq6_):
     """Eq. (10): C1, C2 from the two conditions of Eq. (6) applied to Eq. (9) at z = 0+.
 
-    ``eq6_conditions`` are the conditions returned by :func:`eq5_eq6` (written for
-    the right-hand branch C1 e^{k1 z} + C2 e^{k2 z}, which is Eq. (9)).
+    ``eq6_`` is Eq. (6) as :func:`eq5_eq6` derives it, in terms of the slope and the
+    third derivative just right of the load (``slope_0``, ``shear_0``); both are
+    taken from Eq. (9), the solution for z > 0.
     """
-    sol = sp.solve(list(eq6_conditions), [C1, C2], dict=True)[0]
+    at_load = {slope_0: eq9_.rhs.diff(z).subs(z, 0), shear_0: eq9_.rhs.diff(z, 3).subs(z, 0)}
+    sol = sp.solve([e.subs(at_load) for e in eq6_], [C1, C2], dict=True)[0]
     return tuple(sp.Eq(c, sp.factor(sol[c])) for c in (C1, C2))
 
 
@@ -441,7 +444,7 @@ def chain():
     c.eq7, c.eq8, c.roots = eq7_eq8(c.eq5)
     c.root_choice = root_choice()
     c.eq9 = eq9(c.eq7)
-    c.eq10 = eq10(c.eq9, c.bc.conditions)
+    c.eq10 = eq10(c.eq9, c.eq6)
     c.point_receptance = point_receptance(c.eq9, c.eq10)
     c.eq12 = eq12(c.eq9, c.eq10, c.eq11, c.eq4, c.eq8)
     c.eq13 = eq13(c.eq12)

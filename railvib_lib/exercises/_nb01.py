@@ -69,7 +69,8 @@ def _static_slab_super_elastic():
     return float(rv.foundation_stiffness(track, 0.0).real)
 
 
-register("01.3", "warm-up", "numeric", "static k_f(0) of the slab track with the super-elastic fastener",
+register("01.3", "warm-up", "numeric",
+         "static k_f(0) of the slab track with the super-elastic fastener",
          expected=_static_slab_super_elastic,
          solution=lambda: 20e6 * 15e6 / (20e6 + 15e6),
          wrong=(lambda: 35e6,                         # k_p + k_b, in parallel
@@ -79,19 +80,41 @@ register("01.3", "warm-up", "numeric", "static k_f(0) of the slab track with the
          hint="at 0 Hz the pad and the bearing are in series; give the answer in N/m² (SI)")
 
 
-# ---------------------------------------------------------------- 01.4: the zero of k_f
-def _slab_zero():
-    return rv.natural_frequency(rv.paper_track("floating_slab", "rail_pad"))
+# ---------------------------------------------------------------- 01.4: zero and poles of k_f
+def _pole(support, fastener):
+    """The pole of the printed Eq. (4), sqrt((k_p + k_b) / rho_l) / (2 pi), in Hz."""
+    tr = rv.paper_track(support, fastener)
+    denominator = sp.fraction(sp.together(_printed_eq4()))[1]
+    w2 = sp.solve(denominator.subs(omega**2, sp.Symbol("w2")), sp.Symbol("w2"))[0]
+    values = {k_p: tr.pad.stiffness, k_b: tr.bearing.stiffness, rho_l: tr.mass}
+    return float(sp.sqrt(w2.subs(values)) / (2 * sp.pi))
 
 
-register("01.4", "core", "numeric", "the frequency where k_f of the floating-slab track vanishes",
-         expected=_slab_zero,
-         solution=lambda: (15e6 / 1000.0) ** 0.5 / (2 * 3.141592653589793),
-         wrong=(lambda: (15e6 / 1000.0) ** 0.5,                          # omega, not f
-                lambda: (115e6 / 1000.0) ** 0.5 / (2 * 3.141592653589793),  # the pole
-                lambda: rv.natural_frequency(rv.paper_track("booted_sleeper", "rail_pad"))),
+def _slab_zero_and_poles():
+    zero = rv.natural_frequency(rv.paper_track("floating_slab", "rail_pad"))
+    return [zero, _pole("floating_slab", "rail_pad"), _pole("floating_slab", "super_elastic")]
+
+
+def _by_hand(kb, rho, kps):
+    two_pi = 2 * 3.141592653589793
+    return [(kb / rho) ** 0.5 / two_pi] + [((kp + kb) / rho) ** 0.5 / two_pi for kp in kps]
+
+
+register("01.4", "core", "numeric",
+         "zero and poles of k_f on the floating slab, with either fastener",
+         expected=_slab_zero_and_poles,
+         solution=lambda: _by_hand(15e6, 1000.0, (100e6, 20e6)),
+         wrong=(lambda: [2 * 3.141592653589793 * x                      # omega, not f
+                         for x in _by_hand(15e6, 1000.0, (100e6, 20e6))],
+                lambda: _by_hand(15e6, 1000.0, (20e6, 100e6)),          # poles swapped
+                lambda: _by_hand(25e6, 300.0, (100e6, 20e6)),           # the booted sleeper
+                lambda: [(15e6 / 1000.0) ** 0.5 / (2 * 3.141592653589793)]
+                + [(kp / 1000.0) ** 0.5 / (2 * 3.141592653589793)       # pole without k_b
+                   for kp in (100e6, 20e6)]),
          unit="Hz", rtol=1e-3,
-         hint="the numerator of Eq. (4) vanishes; convert omega (rad/s) to f = omega / (2 pi) in Hz")
+         hint="the numerator of Eq. (4) vanishes at the zero, its denominator at the pole; give "
+              "[zero, pole with k_p = 100 MN/m², pole with k_p = 20 MN/m²] and convert omega "
+              "(rad/s) to f = omega / (2 pi) in Hz")
 
 
 # ---------------------------------------------------------------- 01.5: damping at the zero

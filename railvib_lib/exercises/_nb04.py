@@ -87,7 +87,7 @@ register("04.3", "core", "derivation", "alpha^w of the wheel on its suspension u
                 _wrong_rigid,                                  # wheel and bogie as one mass
                 lambda: -_wheel_receptance_reference(),        # sign off
                 _wrong_bare),                                  # the bare wheel mass
-         hint="write Newton for the wheel (force f_w, suspension K_s = k_ps + i omega c_ps to the "
+         hint="write Newton for the wheel (force f_w downward, like X_w; suspension K_s = k_ps + i omega c_ps to the "
               "bogie) and for the bogie (only the suspension acts on it), solve the two equations "
               "for X_w and X_B, and take alpha^w = X_w / f_w")
 
@@ -121,8 +121,20 @@ register("04.4", "core", "numeric", "Eq. (17) by hand: |F| at 100 Hz, slab track
 
 # ----------------------------------------------------------------------------- 04.5
 #: the design brief of Exercise 04.5 (the notebook prints the same numbers)
-DESIGN = {"band": (50.0, 200.0), "max_force": 110.0, "wheel_load": 50e3, "max_deflection": 2e-3,
+DESIGN = {"band": (50.0, 180.0), "max_force": 110.0, "wheel_load": 50e3, "max_deflection": 1.7e-3,
           "loss_factor": 0.25}
+
+
+def _static_deflection(track):
+    """Rail deflection under the static wheel load, m, on the UNDAMPED track.
+
+    A hysteretic loss factor means nothing at 0 Hz (k (1 + i eta) would be a complex
+    static spring; Re alpha^r(0) of the damped track is about 4 % low), so the loss
+    factors of the pad and of the bearing are set to zero.
+    """
+    undamped = replace(track, pad=rv.Layer(track.pad.stiffness),
+                       bearing=rv.Layer(track.bearing.stiffness))
+    return DESIGN["wheel_load"] * float(rv.rail_receptance(undamped, 0.0).real)
 
 
 def _fastener_design(answer):
@@ -136,25 +148,28 @@ def _fastener_design(answer):
     f = np.arange(lo, hi + 1e-9, 0.1)
     force = np.abs(rv.interaction_force(track, rv.PAPER_WHEEL, f, 1e-6))
     peak, f_peak = float(force.max()), float(f[np.argmax(force)])
-    deflection = DESIGN["wheel_load"] * float(rv.rail_receptance(track, 0.0).real)
+    deflection = _static_deflection(track)
     msgs = []
     if peak > DESIGN["max_force"]:
         msgs.append(f"|F| reaches {peak:.1f} N at {f_peak:.1f} Hz (limit {DESIGN['max_force']:g} N)")
     if deflection > DESIGN["max_deflection"]:
-        msgs.append(f"the static rail deflection is {deflection * 1e3:.2f} mm "
+        msgs.append(f"the static rail deflection of the undamped track is {deflection * 1e3:.3f} mm "
                     f"(limit {DESIGN['max_deflection'] * 1e3:g} mm)")
     if msgs:
         return False, "; ".join(msgs)
     return True, (f"max |F| = {peak:.1f} N over {lo:g}-{hi:g} Hz, static deflection "
-                  f"{deflection * 1e3:.2f} mm")
+                  f"{deflection * 1e3:.3f} mm")
 
 
-register("04.5", "stretch", "design", "a fastener that keeps the 1 µm force below 110 N, 50-200 Hz",
+register("04.5", "stretch", "design",
+         "a fastener for |F| <= 110 N over 50-180 Hz (1 µm) and a static deflection <= 1.7 mm",
          property=_fastener_design,
          solution=lambda: 27e6,
-         wrong=(lambda: 100e6,      # the rail pad: the coupled resonance is far too strong
-                lambda: 20e6,       # the paper's super-elastic fastener: 115 N at 200 Hz
-                lambda: 5e6,        # soft enough, but the rail sinks 3.6 mm under the wheel
+         wrong=(lambda: 100e6,      # the rail pad: the coupled resonance gives 320 N at 113 Hz
+                lambda: 40e6,       # too stiff: 143 N at 81 Hz
+                lambda: 20e6,       # the paper's super-elastic fastener: 92 N, but it sags 1.80 mm
+                lambda: 10e6,       # 105 N, but the rail sinks 2.51 mm under the wheel
                 lambda: 27.0),      # MN/m² typed as N/m²
-         hint="scan k_p between 10 and 60 MN/m²: a stiff fastener gives a strong wheel/track "
-              "resonance, a soft one a force rising towards 200 Hz and a rail that sinks")
+         hint="scan k_p between 5 and 60 MN/m² and test the two limits separately: the deflection "
+              "(on the undamped track) grows as the fastener softens, the coupled wheel/track "
+              "resonance grows and moves into the band as it stiffens")
