@@ -222,8 +222,8 @@ def root_choice():
     """The two roots of k^4 = lambda kept in Eq. (9), and the proof that they decay.
 
     For a passive track Im k_f >= 0, so Im lambda <= 0: write
-    lambda = rho e^{-i theta} with rho > 0 and theta in [0, pi]. The kept roots
-    are k1 = -rho^{1/4} e^{-i theta/4} and k2 = -i rho^{1/4} e^{-i theta/4}.
+    lambda = |lambda| e^{-i theta} with theta in [0, pi]. The kept roots
+    are k1 = -|lambda|^{1/4} e^{-i theta/4} and k2 = -i |lambda|^{1/4} e^{-i theta/4}.
 
     Returns
     -------
@@ -247,15 +247,15 @@ def root_choice():
         "k1^4 = lambda": sp.simplify(sp.expand(kk1**4) - modulus * sp.exp(-sp.I * theta)) == 0,
         "k2^4 = lambda": sp.simplify(sp.expand(kk2**4) - modulus * sp.exp(-sp.I * theta)) == 0,
         "k1^2 = -k2^2": sp.simplify(kk1**2 + kk2**2) == 0,
-        "Re k1 = -rho^(1/4) cos(theta/4)": sp.simplify(re1 + modulus**sp.Rational(1, 4)
+        "Re k1 = -|lambda|^(1/4) cos(theta/4)": sp.simplify(re1 + modulus**sp.Rational(1, 4)
                                                        * sp.cos(theta / 4)) == 0,
-        "Re k2 = -rho^(1/4) sin(theta/4)": sp.simplify(re2 + modulus**sp.Rational(1, 4)
+        "Re k2 = -|lambda|^(1/4) sin(theta/4)": sp.simplify(re2 + modulus**sp.Rational(1, 4)
                                                        * sp.sin(theta / 4)) == 0,
         "cos(theta/4) > 0 for theta in (0, pi]": function_range(
             sp.cos(theta / 4), theta, interval).is_subset(positive),
         "sin(theta/4) > 0 for theta in (0, pi]": function_range(
             sp.sin(theta / 4), theta, interval).is_subset(positive),
-        "theta = 0 (undamped, above cut-on): k2 = -i|k|, the outgoing wave":
+        "theta = 0 (undamped, where m_r omega^2 > k_f): k2 = -i|k|, the outgoing wave":
             sp.simplify(kk2.subs(theta, 0) + sp.I * modulus**sp.Rational(1, 4)) == 0,
     }
     arg = sp.Abs(sp.arg(lam))
