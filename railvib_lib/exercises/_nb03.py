@@ -45,11 +45,12 @@ register("03.1", "warm-up", "numeric", "T_F at 100 Hz from the closed form of Eq
 
 
 # ----------------------------------------------------------------------------- 03.2
-def _local_ratio():
+def _local_ratio(f=10.0):
+    """New/old force per metre under the load when E_r is doubled (exactly 2^(-1/4) at any f)."""
     t = _track()
     stiffer = replace(t, rail=replace(t.rail, youngs_modulus=2 * t.rail.youngs_modulus))
-    return float(rv.force_transmissibility_density(stiffer, 10.0, 0.0)
-                 / rv.force_transmissibility_density(t, 10.0, 0.0))
+    return float(rv.force_transmissibility_density(stiffer, f, 0.0)
+                 / rv.force_transmissibility_density(t, f, 0.0))
 
 
 register("03.2", "core", "numeric", "force per metre under the load when E_r is doubled",
@@ -57,10 +58,12 @@ register("03.2", "core", "numeric", "force per metre under the load when E_r is 
          solution=lambda: 2.0 ** -0.25,
          wrong=(lambda: 1.0,              # the total does not change, the local force does
                 lambda: 2.0 ** 0.25,      # inverted
+                lambda: 2.0 ** -0.5,      # the factor for E_r x 4
                 lambda: 0.5),             # as if it scaled with 1/E
-         rtol=5e-3,
+         rtol=1e-6,
          hint="the total force stays the same; a stiffer rail spreads it over a longer length "
-              "1/beta, with beta = (k/4 E_r I_r)^(1/4)")
+              "1/beta, with beta = (k_f(0)/4 E_r I_r)^(1/4); by Eq. (8) both wavenumbers scale "
+              "as (E_r I_r)^(-1/4) at every frequency")
 
 
 # ----------------------------------------------------------------------------- 03.3
