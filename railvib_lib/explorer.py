@@ -34,8 +34,8 @@ from .plotting import apply_style, frequency_axes
 from .track import force_ratios
 from .wheel import PAPER_WHEEL, interaction_force
 
-__all__ = ["Explorer", "peak_frequency", "two_mass_natural_frequencies", "curves", "track_peaks",
-           "static_figure", "as_image", "DEFAULT_FREQUENCIES"]
+__all__ = ["Explorer", "peak_frequency", "upper_mode_peak", "two_mass_natural_frequencies", "curves",
+           "track_peaks", "static_figure", "as_image", "DEFAULT_FREQUENCIES"]
 
 #: The explorer's frequency grid: 2,000 points from 1 to 600 Hz.
 DEFAULT_FREQUENCIES = np.linspace(1.0, 600.0, 2000)
@@ -144,10 +144,10 @@ def two_mass_natural_frequencies(track: Track) -> tuple:
     Returns
     -------
     tuple of float
-        (lower, upper), Hz. The upper one is where the pad force peaks (the
-        sleeper moving against the rail); the lower one is near the T_F peak
-        (rail and sleeper moving together on the bearing). NaN if the mass
-        layer has no mass.
+        (lower, upper), Hz. The upper one is the pad resonance, the pad-force
+        peak (the sleeper moving against the rail; :func:`upper_mode_peak`);
+        the lower one is near the T_F peak (rail and sleeper moving together
+        on the bearing). NaN if the mass layer has no mass.
     """
     lower, upper = _two_mass_functions()
     args = (track.pad.stiffness, track.bearing.stiffness, track.mass, track.rail.mass_per_length)
@@ -183,13 +183,46 @@ def curves(track: Track, f=None, wheel=PAPER_WHEEL) -> dict:
             "transmitted": force * np.abs(bearing)}
 
 
-def _highest_resonance(f, y) -> float:
-    """The highest interior local maximum (a resonance, not the edge of the grid), Hz; NaN if none."""
+def _highest_resonance(f, y, above=-math.inf) -> float:
+    """The highest interior local maximum (a resonance, not the edge of the grid) above a
+    frequency, Hz; NaN if there is none."""
     interior = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:])) + 1
+    interior = interior[f[interior] > above]
     if not len(interior):
         return float("nan")
     i = interior[np.argmax(y[interior])]
     return peak_frequency(f[i - 1:i + 2], y[i - 1:i + 2])
+
+
+def upper_mode_peak(f, pad, track: Track) -> float:
+    """The peak of the pad-force transmissibility that belongs to the upper two-mass mode, Hz.
+
+    The highest interior local maximum of ``pad`` = |F_pad/F| above the geometric mean
+    sqrt(f_1 f_2) of the two undamped two-mass frequencies. The pad force peaks at both
+    modes; for the paper's tracks the upper peak is the higher one, but not for soft pads:
+    on the booted sleeper below about 7.2 MN/m^2 (where sqrt(k_p/m_r) comes close to
+    sqrt(k_b/rho_l)) the lower mode's peak is the higher, and the highest value of
+    |F_pad/F| is then the lower mode, not the pad resonance.
+
+    Parameters
+    ----------
+    f : numpy.ndarray
+        Frequencies, Hz (increasing).
+    pad : numpy.ndarray
+        |F_pad/F| on ``f``.
+    track : Track
+        The track (for its two-mass frequencies).
+
+    Returns
+    -------
+    float
+        Hz, refined by a parabola; NaN if |F_pad/F| has no peak above sqrt(f_1 f_2) on ``f``
+        (a bearing much stiffer than the pad, where the pad's resonance is the lower mode,
+        or an upper mode beyond the grid).
+    """
+    lower, upper = two_mass_natural_frequencies(track)
+    split = math.sqrt(lower * upper) if np.isfinite(lower) and np.isfinite(upper) else -math.inf
+    return _highest_resonance(np.asarray(f, dtype=float), np.asarray(pad, dtype=float), split)
 
 
 def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dict:
@@ -214,13 +247,15 @@ def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dic
     f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
     c = curves(track, f, wheel) if curves_ is None else curves_
     above = f > 30.0
-    _lower, upper = two_mass_natural_frequencies(track)
+    lower, upper = two_mass_natural_frequencies(track)
     return {
-        "pad": peak_frequency(f, c["pad"]),
+        "pad": upper_mode_peak(f, c["pad"], track),
+        "pad_highest": peak_frequency(f, c["pad"]),
         "infrastructure": peak_frequency(f, c["infrastructure"]),
         "wheel_rail": _highest_resonance(f[above], c["wheel_rail"][above]),
         "pad_estimate": math.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * math.pi),
         "two_mass_estimate": upper,
+        "two_mass_lower": lower,
         "mass_spring_estimate": math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi),
     }
 
@@ -325,7 +360,8 @@ class Explorer:
     frequencies : array_like, optional
         Frequency grid in Hz; default 2,000 points from 1 to 600 Hz.
     wheel : Wheel, optional
-        The wheel for the lower panels; default :data:`railvib_lib.PAPER_WHEEL`.
+        The wheel of the right panel (the wheel/rail force, Fig. 5); default
+        :data:`railvib_lib.PAPER_WHEEL`.
     rail : Rail, optional
         The rail; default :data:`railvib_lib.CHN60` (with the assumed
         E = 2.1e11 Pa and rho = 7850 kg/m^3). Change its Young's modulus to see
@@ -424,16 +460,26 @@ class Explorer:
         Returns
         -------
         dict
-            ``"pad"``: highest peak of the pad-force transmissibility;
-            ``"infrastructure"``: highest peak of T_F; ``"wheel_rail"``: highest
-            resonance peak of the wheel/rail force above 30 Hz (the coupled
-            wheel-track resonance); ``"pad_estimate"``: sqrt(k_p/m_r)/2pi, the
-            rail on the pad over a sleeper held still; ``"two_mass_estimate"``:
-            the upper undamped natural frequency of the rail m_r on the pad k_p
-            over the sleeper or slab rho_l on the bearing k_b (real static
-            stiffnesses, :func:`two_mass_natural_frequencies`), which is the pad
-            peak to within the damping's shift; ``"mass_spring_estimate"``:
-            sqrt(k_b/rho_l)/2pi.
+            ``"pad"``: the pad-force peak of the upper mode, the pad resonance
+            (:func:`upper_mode_peak`: the highest local maximum of |F_pad/F|
+            above sqrt(f_1 f_2); NaN if there is none); ``"pad_highest"``: the
+            frequency of the highest value of |F_pad/F| (the same peak on the
+            paper's tracks; the lower mode for soft pads, on the booted sleeper
+            below about 7.2 MN/m^2); ``"infrastructure"``: highest peak of T_F;
+            ``"wheel_rail"``: highest resonance peak of the wheel/rail force
+            above 30 Hz (the coupled wheel-track resonance); ``"pad_estimate"``:
+            sqrt(k_p/m_r)/2pi, the rail on the pad over a sleeper held still;
+            ``"two_mass_estimate"``: the upper undamped natural frequency of the
+            rail m_r on the pad k_p over the sleeper or slab rho_l on the
+            bearing k_b (real static stiffnesses,
+            :func:`two_mass_natural_frequencies`); ``"two_mass_lower"``: the
+            lower one; ``"mass_spring_estimate"``: sqrt(k_b/rho_l)/2pi.
+
+            With the paper's loss factor 0.25 the damped peak ``"pad"`` lies
+            above ``"two_mass_estimate"`` by the damping's shift: 0.2 % or less
+            on the paper's four tracks, at most 2.0 % over the slider's pads
+            (5-500 MN/m^2, either support), the most at 5 MN/m^2 on the booted
+            sleeper, where the two modes come close.
 
         Notes
         -----
@@ -595,15 +641,27 @@ class Explorer:
         def off(est, real):
             return f"{100 * (est / real - 1):+.1f} %"
 
+        if np.isfinite(p["pad"]):
+            pad = f"<b>{p['pad']:.1f} Hz</b>"
+            two_mass = f"({off(p['two_mass_estimate'], p['pad'])})"
+            held = f"({off(p['pad_estimate'], p['pad'])})"
+        else:
+            pad, two_mass, held = "<b>none</b>", "(no pad-force peak at the upper mode)", ""
+        highest = ""
+        if not np.isfinite(p["pad"]) or abs(p["pad_highest"] / p["pad"] - 1) > 0.01:
+            highest = (f"<tr><td></td><td></td><td>highest |F_pad/F| at {p['pad_highest']:.1f} Hz, "
+                       f"the lower mode (two-mass (lower) = {p['two_mass_lower']:.1f} Hz)</td></tr>")
         return (
             "<table style='font-family: monospace; font-size: 13px'>"
-            f"<tr><td>pad-force peak</td><td id='pad-peak'><b>{p['pad']:.1f} Hz</b></td>"
-            f"<td>two-mass (upper) = {p['two_mass_estimate']:.1f} Hz "
-            f"({off(p['two_mass_estimate'], p['pad'])})</td></tr>"
+            f"<tr><td>pad-force peak</td><td id='pad-peak'>{pad}</td>"
+            f"<td>two-mass (upper) = {p['two_mass_estimate']:.1f} Hz {two_mass}</td></tr>"
+            f"{highest}"
             f"<tr><td></td><td></td>"
-            f"<td>sleeper held still √(k_p/m_r)/2π = {p['pad_estimate']:.1f} Hz "
-            f"({off(p['pad_estimate'], p['pad'])})</td></tr>"
+            f"<td>sleeper held still √(k_p/m_r)/2π = {p['pad_estimate']:.1f} Hz {held}</td></tr>"
             f"<tr><td>T_F peak</td><td id='infrastructure-peak'><b>{p['infrastructure']:.1f} Hz</b></td>"
+            f"<td>two-mass (lower) = {p['two_mass_lower']:.1f} Hz "
+            f"({off(p['two_mass_lower'], p['infrastructure'])})</td></tr>"
+            f"<tr><td></td><td></td>"
             f"<td>estimate √(k_b/ρ_l)/2π = {p['mass_spring_estimate']:.1f} Hz "
             f"({off(p['mass_spring_estimate'], p['infrastructure'])})</td></tr>"
             f"<tr><td>wheel/rail peak</td><td id='wheel-rail-peak'><b>{p['wheel_rail']:.1f} Hz</b></td><td></td></tr>"

@@ -216,3 +216,63 @@ def test_static_figure_shows_the_explorers_curves_at_the_two_pads():
     assert len(right.get_lines()) >= 4
     image = as_image(fig)
     assert image.data[:8] == b"\x89PNG\r\n\x1a\n" and len(image.data) > 50_000
+
+
+@pytest.mark.parametrize("support", ["booted_sleeper", "floating_slab"])
+def test_the_pad_peak_is_the_upper_mode_over_the_whole_slider(explorer, support):
+    """Soft pads on the booted sleeper (below about 7.2 MN/m^2) make the LOWER mode's peak of |F_pad/F| the
+    higher one; the readout's pad-force peak must still be the pad resonance, the upper mode.
+
+    The damped peak sits above the undamped upper frequency by the damping's shift: at most 2.0 % (at
+    5 MN/m^2 on the booted sleeper, where the two modes come close), within 1 % from 8 MN/m^2 up and
+    everywhere on the slab."""
+    from railvib_lib.explorer import upper_mode_peak
+
+    set_track(explorer, support, "rail_pad")
+    slider = explorer.controls["pad_stiffness"]
+    for kp in np.geomspace(10 ** slider.min, 10 ** slider.max, 61):
+        slider.value = kp
+        kp_set = slider.value
+        p = explorer.peak_frequencies()
+        lower, upper = p["two_mass_lower"], p["two_mass_estimate"]
+        off = p["pad"] / upper - 1
+        assert 0 <= off < 0.025, (support, kp_set, p["pad"], upper)
+        if kp_set >= 8.0 or support == "floating_slab":
+            assert off < 0.01, (support, kp_set, p["pad"], upper)
+        assert abs(p["pad"] - upper) < abs(p["pad"] - lower)  # never the lower mode
+        # the same peak on a 0.005 Hz grid, independently of the explorer's grid and parabola
+        track = explorer.track()
+        fine = upper_mode_peak(FINE, rv.pad_force_transmissibility(track, FINE), track)
+        assert p["pad"] == pytest.approx(fine, abs=0.02)
+        assert f"{p['pad']:.1f} Hz" in explorer.readout.value
+    set_track(explorer, "booted_sleeper", "rail_pad")
+
+
+def test_at_the_soft_end_the_readout_names_the_lower_modes_higher_peak(explorer):
+    set_track(explorer, "booted_sleeper", "rail_pad")
+    explorer.controls["pad_stiffness"].value = 5.0
+    p = explorer.peak_frequencies()
+    track = explorer.track()
+    y = rv.pad_force_transmissibility(track, FINE)
+    # the highest |F_pad/F| is the lower mode here (the old, global-maximum reading: 36.0 Hz) ...
+    assert FINE[np.argmax(y)] == pytest.approx(p["pad_highest"], abs=0.2)
+    assert p["pad_highest"] == pytest.approx(p["two_mass_lower"], rel=0.025)
+    # ... while the pad-force peak is the upper mode's, and the readout says both
+    assert p["pad"] == pytest.approx(p["two_mass_estimate"], rel=0.025)
+    assert f"{p['pad']:.1f} Hz" in explorer.readout.value
+    assert f"highest |F_pad/F| at {p['pad_highest']:.1f} Hz" in explorer.readout.value
+    explorer.controls["pad_stiffness"].value = 100.0
+    assert "highest |F_pad/F|" not in explorer.readout.value  # the same peak on the paper's tracks
+    set_track(explorer, "booted_sleeper", "rail_pad")
+
+
+def test_no_pad_peak_at_the_upper_mode_is_reported_as_none():
+    """A bearing far stiffer than the pad: the pad's resonance is the lower mode, and the pad force has no peak
+    above sqrt(f_1 f_2). The readout must not invent one."""
+    from railvib_lib.explorer import track_peaks
+
+    track = rv.Track(rv.CHN60, rv.Layer(5.4e6, 0.19), 485.0, rv.Layer(419e6, 0.19))
+    p = track_peaks(track)
+    assert np.isnan(p["pad"]) and np.isfinite(p["pad_highest"])
+    assert p["pad_highest"] == pytest.approx(p["two_mass_lower"], rel=0.05)
+    assert "none" in Explorer._readout_html(p)

@@ -11,7 +11,7 @@ import numpy as np
 import sympy as sp
 
 import railvib_lib as rv
-from railvib_lib.symbols import k_p, m_r, rho_l
+from railvib_lib.symbols import k_b, k_p, m_r, rho_l
 
 from ._core import register
 
@@ -67,20 +67,28 @@ register("05.1", "warm-up", "numeric", "the pad that puts the pad-force peak at 
          wrong=(lambda: 44.1,                                         # MN/m^2, not N/m^2
                 lambda: rv.CHN60.mass_per_length * (2 * np.pi * 150.0)**2,  # sleeper held still
                 lambda: 100e6 * 150.0 / 224.7),                       # linear, not square-root, scaling
-         rtol=0.02, unit="N/m²",
+         rtol=0.025, unit="N/m²",   # a peak within 1 % of 150 Hz is within about 2 % in k_p
          hint="read the pad-force peak in the explorer's readout while you move the pad slider, "
               "and give k_p in N/m² (the slider is in MN/m²)")
 
 
 # ----------------------------------------------------------------------------- 05.2
-register("05.2", "core", "derivation", "the lecturer's one-liner: the upper mode for k_b -> 0",
-         expected=lambda: k_p * (1 / m_r + 1 / rho_l),
-         solution=lambda: k_p * (m_r + rho_l) / (m_r * rho_l),
-         wrong=(lambda: k_p / m_r,                                    # sleeper held still
-                lambda: k_p / (m_r + rho_l),                          # both masses on the pad together
-                lambda: k_p * (1 / m_r - 1 / rho_l)),                 # a sign off
-         hint="put k_b = 0 in det(K - omega^2 M) of the chain's two-mass step, solve for omega^2 "
-              "and keep the non-zero root (in k_p, rho_l, m_r from railvib_lib.symbols)")
+def _one_liner():
+    """omega^2 of the one-liner: the two masses against each other on the pad, k_b = 0."""
+    return k_p * (1 / m_r + 1 / rho_l)
+
+
+register("05.2", "core", "derivation", "the one-liner's first-order correction in k_b",
+         expected=lambda: _one_liner() + k_b * m_r / (rho_l * (m_r + rho_l)),
+         solution=lambda: (k_p * (m_r + rho_l) ** 2 + k_b * m_r ** 2) / (m_r * rho_l * (m_r + rho_l)),
+         wrong=(lambda: _one_liner(),                                  # no correction at all
+                lambda: _one_liner() + k_b / rho_l,                     # the sleeper's k_b/rho_l added
+                lambda: _one_liner() - k_b * m_r / (rho_l * (m_r + rho_l)),  # a sign off
+                lambda: _one_liner() + k_b / (m_r + rho_l)),            # the bearing under both masses
+         hint="differentiate det(K - omega^2 M) = 0 implicitly, d(omega^2)/dk_b = -(ddet/dk_b)/"
+              "(ddet/domega^2), at k_b = 0 and omega^2 = k_p(1/m_r + 1/rho_l); or take "
+              "sp.series(tm.upper**2, k_b, 0, 2).removeO(). Use k_p, k_b, rho_l, m_r from "
+              "railvib_lib.symbols")
 
 
 # ----------------------------------------------------------------------------- 05.3
