@@ -43,7 +43,7 @@ register("07.2", "core", "numeric", "ISO 3095 limit level in the 250 Hz band at 
          wrong=(_linear_in_wavelength,               # interpolated linearly in lambda, not log(lambda)
                 lambda: 4.9,                         # the nearest table entry (10 cm)
                 lambda: 7.0),                        # the other neighbour (12.5 cm)
-         unit="dB re 1 um", rtol=2e-3,
+         unit="dB re 1 um", rtol=0.0, atol=0.03,
          hint="lambda = v / f_c with the nominal centre f_c = 250 Hz lies between the 12.5 cm and the "
               "10 cm entries; interpolate the level linearly in log10(lambda)")
 
@@ -78,14 +78,22 @@ register("07.3", "core", "numeric",
          wrong=(_centre_only,                        # |H|^2 at the centre frequency only
                 _mean_of_modulus,                    # the band mean of |H|, squared, not of |H|^2
                 lambda: _band_level_slab_se_80hz() + 120.0),  # dB re 1 N/m instead of 1 N/um
-         unit="dB re 1 N", rtol=1e-3,
+         unit="dB re 1 N", rtol=0.0, atol=0.05,
          hint="L_F = L_R + 10 log10(<|F_b/R|^2>_band x 1e-12): the band MEAN of |H|^2 (integrate over "
               "the exact band edges and divide by the band width), with H in N/m turned into N/um")
 
 
-# ---------------------------------------------------------------- 07.4: design a fastener
-_FLOOR = 5e6        # a quarter of the super-elastic fastener's 20 MN/m^2
-_TARGET = 15.0      # dB in every band from 100 Hz to 1 kHz
+# ---------------------------------------------------------------- 07.4: design a fastener, deflection limit
+_TARGET = 9.0           # dB in every band from 100 Hz to 1 kHz (the client's fallback from 15 dB)
+_DEFLECTION_MAX = 3.5e-3  # m: notebook 05's limit, static rail deflection under the wheel load
+_WHEEL_LOAD = 100e3     # N, static wheel load on one rail
+
+
+def _static_deflection(kp):
+    """Static rail deflection of the undamped booted-sleeper track (no loss factors) at 0 Hz, m."""
+    ref = rv.paper_track("booted_sleeper", "rail_pad")
+    undamped = rv.Track(ref.rail, rv.Layer(kp), ref.mass, rv.Layer(ref.bearing.stiffness))
+    return float(_WHEEL_LOAD * np.real(rv.rail_receptance(undamped, 0.0)))
 
 
 def _pad_design(answer):
@@ -94,9 +102,6 @@ def _pad_design(answer):
         return False, "k_p must be a positive stiffness in N/m² (per metre of rail)"
     if kp < 1e4:
         return False, f"k_p = {kp:.3g} N/m² is far too soft: give it in N/m² (e.g. 20e6 for 20 MN/m²)"
-    if kp < _FLOOR:
-        return False, (f"k_p = {kp / 1e6:.3g} MN/m² is softer than the floor of the exercise, a quarter "
-                       "of the super-elastic fastener's 20 MN/m²")
     if kp > 1e10:
         return False, f"k_p = {kp:.3g} N/m² is far stiffer than any fastener; give it in N/m²"
     ref = rv.paper_track("booted_sleeper", "rail_pad")
@@ -104,23 +109,31 @@ def _pad_design(answer):
     centres, lower, upper = rv.third_octave_bands(100, 1000)
     il = rv.insertion_loss(track, ref, rv.PAPER_WHEEL, (centres, lower, upper))
     worst = int(np.argmin(il))
-    if il[worst] >= _TARGET:
-        return True, (f"with k_p = {kp / 1e6:.3g} MN/m² the insertion loss is at least {il[worst]:.1f} dB "
-                      f"in every band from 100 Hz to 1 kHz (lowest in the {centres[worst]:g} Hz band)")
-    return False, (f"with k_p = {kp / 1e6:.3g} MN/m² the insertion loss is only {il[worst]:.1f} dB in the "
-                   f"{centres[worst]:g} Hz band")
+    sink = _static_deflection(kp)
+    problems = []
+    if sink > _DEFLECTION_MAX:
+        problems.append(f"the rail sinks {sink * 1e3:.2f} mm under the 100 kN wheel, more than 3.5 mm")
+    if il[worst] < _TARGET:
+        problems.append(f"the insertion loss is only {il[worst]:.2f} dB in the {centres[worst]:g} Hz band")
+    if problems:
+        return False, f"with k_p = {kp / 1e6:.3g} MN/m² " + " and ".join(problems)
+    return True, (f"with k_p = {kp / 1e6:.3g} MN/m² the insertion loss is at least {il[worst]:.2f} dB in "
+                  f"every band from 100 Hz to 1 kHz (lowest in the {centres[worst]:g} Hz band) and the rail "
+                  f"sinks {sink * 1e3:.2f} mm")
 
 
 register("07.4", "stretch", "design",
-         "a fastener for >= 15 dB insertion loss from 100 Hz to 1 kHz on the booted sleeper",
+         "a fastener for >= 9 dB insertion loss from 100 Hz to 1 kHz within notebook 05's 3.5 mm deflection",
          property=_pad_design,
-         solution=lambda: 9e6,
-         wrong=(lambda: 20e6,                        # the paper's super-elastic fastener: 10.3 dB at 100 Hz
-                lambda: 3e6,                         # below the floor
+         solution=lambda: 22.5e6,
+         wrong=(lambda: 20e6,                        # the super-elastic fastener: 10.3 dB but 3.60 mm
+                lambda: 9e6,                         # 19.7 dB, but 5.3 mm
+                lambda: 30e6,                        # 3.1 mm, but only 7.3 dB at 100 Hz
                 lambda: 100e6,                       # the rail pad itself: 0 dB
-                lambda: 9.0),                        # in MN/m², not N/m²
-         hint="soften the fastener until the weakest band (look at 100 Hz) reaches 15 dB, but not below "
-              "a quarter of 20 MN/m²; scan k_p with rv.insertion_loss")
+                lambda: 22.5),                       # in MN/m², not N/m²
+         hint="a softer fastener isolates more but sinks further: scan k_p, keep those with at least 9 dB "
+              "in every band from 100 Hz to 1 kHz (rv.insertion_loss) and at most 3.5 mm static deflection "
+              "of the undamped track under 100 kN (100e3 * rv.rail_receptance(track, 0.0).real)")
 
 
 # ---------------------------------------------------------------- 07.5: the bogie and the low peak
