@@ -215,7 +215,8 @@ def mass_receptance(track: Track, f, z=0.0) -> np.ndarray:
     z = as_positions(z)
     _, kp, _, d = _layers(track, f)
     with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = kp / d if not z.ndim else (kp / d)[..., None]
+        ratio = np.asarray(kp / d)
+        ratio = ratio[..., None] if z.ndim else ratio
         xs = ratio * _rail_receptance(track, f, z)
     return check_finite_result("the mass-layer receptance", xs, f)
 
@@ -323,6 +324,7 @@ def force_transmissibility_density(track: Track, f, z) -> np.ndarray:
     z = as_positions(z)
     xs = mass_receptance(track, f, z)
     kb = track.bearing.dynamic_stiffness(f)
+    kb = np.asarray(kb)
     return np.abs((kb[..., None] if z.ndim else kb) * xs)
 
 

@@ -271,3 +271,13 @@ def test_frequency_dependent_layer():
 def test_viscous_damping_layer():
     lay = Layer(1e7, loss_factor=0.1, viscous_damping=1e4)
     np.testing.assert_allclose(lay.dynamic_stiffness([0.0, 10.0]), [1e7 + 1e6j, 1e7 + 1e6j + 1j * 2 * np.pi * 10 * 1e4])
+
+
+def test_scalar_frequency_with_positions_gives_one_row_of_the_grid():
+    """A scalar f with an array z is the same as that row of the (f, z) grid (no special case)."""
+    track = rv.paper_track("booted_sleeper", "super_elastic")
+    zz = np.array([0.0, 0.5, 2.0])
+    grid = rv.mass_receptance(track, [80.0, 150.0], zz)
+    np.testing.assert_allclose(rv.mass_receptance(track, 150.0, zz), grid[1], rtol=1e-14)
+    dens = rv.force_transmissibility_density(track, [80.0, 150.0], zz)
+    np.testing.assert_allclose(rv.force_transmissibility_density(track, 150.0, zz), dens[1], rtol=1e-14)

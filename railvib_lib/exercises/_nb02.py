@@ -20,15 +20,40 @@ def _undamped():
     return rv.Track(rv.CHN60, rv.Layer(100e6), 300.0, rv.Layer(25e6))
 
 
-def _static_decay_length():
-    """1/|Re k1| at 0 Hz on the undamped track, from the library's wavenumbers (m)."""
-    kk1, _ = rv.wavenumbers(_undamped(), 0.0)
-    return float(1.0 / abs(kk1.real))
+def _beta():
+    """beta = (k_f(0) / 4 E_r I_r)^(1/4) of the undamped track (1/m), from the library's k_f."""
+    kf0 = float(rv.foundation_stiffness(_undamped(), 0.0).real)
+    return (kf0 / (4.0 * rv.CHN60.bending_stiffness)) ** 0.25
 
 
-def _static_deflection_mm():
-    """Deflection under a 100 kN static wheel load, from the library's receptance (mm)."""
-    return float(_WHEEL_LOAD * rv.rail_receptance(_undamped(), 0.0).real * 1e3)
+def _static_first_zero():
+    """First z > 0 where the library's static deflection of the undamped track is zero (m)."""
+    from scipy.optimize import brentq
+
+    track = _undamped()
+
+    def shape(zz):
+        return float(np.real(rv.rail_receptance(track, 0.0, zz)))
+
+    return float(brentq(shape, 1.0, 4.0, xtol=1e-12))
+
+
+def _static_moment_knm():
+    """|M(0)| = E_r I_r |X_r''(0)| under a static 100 kN wheel, undamped track (kN m).
+
+    X_r''(0) by finite differences of the library's static deflection: X_r is even, so
+    2 (X_r(h) - X_r(0)) / h^2 = X_r''(0) + O(h) (the O(h) term comes from the jump of the
+    shear force under the load); one Richardson step removes it.
+    """
+    track = _undamped()
+
+    def second(h):
+        x = rv.rail_receptance(track, 0.0, np.array([0.0, h])).real
+        return 2.0 * (x[1] - x[0]) / h**2
+
+    h = 2e-3
+    curvature = 2.0 * second(h / 2.0) - second(h)  # per newton
+    return float(abs(rv.CHN60.bending_stiffness * curvature) * _WHEEL_LOAD / 1e3)
 
 
 def _point_receptance():
@@ -71,14 +96,15 @@ def _single_mass_guesses():
     return np.sqrt([kb / rho, (kp + kb) / rho, kp / m_r]) / (2.0 * np.pi)
 
 
-register("02.1", "warm-up", "numeric", "decay length of the static deflection",
-         expected=_static_decay_length,
-         solution=lambda: 1.0 / (20e6 / (4.0 * rv.CHN60.bending_stiffness)) ** 0.25,
-         wrong=(lambda: (20e6 / (4.0 * rv.CHN60.bending_stiffness)) ** 0.25,        # beta, not 1/beta
-                lambda: 1.0 / (20e6 / rv.CHN60.bending_stiffness) ** 0.25),         # the 4 forgotten
-         unit="m", rtol=1e-2,
-         hint="the envelope is exp(-beta z) with beta = |Re k1| = (k_f(0)/(4 E_r I_r))^(1/4); "
-              "it falls by e over 1/beta")
+register("02.1", "warm-up", "numeric", "where the static deflection first crosses zero",
+         expected=_static_first_zero,
+         solution=lambda: 3.0 * np.pi / (4.0 * _beta()),
+         wrong=(lambda: 1.0 / _beta(),                                      # the decay length
+                lambda: np.pi / (2.0 * _beta()),                            # the zero of cos only
+                lambda: 0.75 * np.pi / (20e6 / rv.CHN60.bending_stiffness) ** 0.25),  # no 4
+         unit="m", rtol=1e-3,
+         hint="e^(-beta z) (cos beta z + sin beta z) = 0 where tan(beta z) = -1; the first such "
+              "beta z > 0 is 3 pi/4, with beta = (k_f(0) / (4 E_r I_r))^(1/4)")
 
 register("02.2", "core", "derivation", "X_r(0)/F from Eqs. (9) and (6)",
          expected=_point_receptance,
@@ -89,15 +115,16 @@ register("02.2", "core", "derivation", "X_r(0)/F from Eqs. (9) and (6)",
          hint="solve X_r'(0+) = 0 and E_r I_r X_r'''(0+) = F/2 for C1, C2 (sympy.solve), put them "
               "into Eq. (9) at z = 0, divide by F and simplify")
 
-register("02.3", "warm-up", "numeric", "static deflection under a 100 kN wheel",
-         expected=_static_deflection_mm,
-         solution=lambda: _WHEEL_LOAD * (20e6 / (4.0 * rv.CHN60.bending_stiffness)) ** 0.25
-         / (2.0 * 20e6) * 1e3,
-         wrong=(lambda: _static_deflection_mm() * 1e-3,                            # in m, not mm
-                lambda: -_static_deflection_mm(),                                   # printed Eq. (6)
-                lambda: 2.0 * _static_deflection_mm()),                             # F beta / k_f(0)
-         unit="mm", rtol=1e-2,
-         hint="X(0) = F beta / (2 k_f(0)) with F = 100e3 N; give the answer in millimetres")
+register("02.3", "warm-up", "numeric", "bending moment under a static 100 kN wheel",
+         expected=_static_moment_knm,
+         solution=lambda: _WHEEL_LOAD / (4.0 * _beta()) / 1e3,
+         wrong=(lambda: _WHEEL_LOAD / (4.0 * _beta()),                      # in N m, not kN m
+                lambda: _WHEEL_LOAD / (2.0 * _beta()) / 1e3,                # F instead of F/2
+                lambda: -_WHEEL_LOAD / (4.0 * _beta()) / 1e3),              # a sign: not |M|
+         unit="kN m", rtol=1e-3,
+         hint="M = -E_r I_r X_r''(0), with X_r = C1 e^(k1 z) + C2 e^(k2 z), C1 and C2 of Eq. (10) "
+              "(c.eq10) and k1, k2 at 0 Hz; for the Winkler beam it is F / (4 beta); F = 100e3 N, "
+              "give |M| in kN m")
 
 register("02.4", "core", "numeric", "wavelength of the bending wave at 400 Hz",
          expected=_wavelength_400,
@@ -105,7 +132,9 @@ register("02.4", "core", "numeric", "wavelength of the bending wave at 400 Hz",
          wrong=(lambda: 1.0 / abs(rv.wavenumbers(rv.paper_track(), 400.0)[1].imag),   # no 2 pi
                 lambda: 2.0 * np.pi / abs(rv.wavenumbers(rv.paper_track(), 400.0)[1].real)),
          unit="m", rtol=1e-2,
-         hint="keep the root with the smaller decay rate |Re k|; its wavelength is 2 pi / |Im k|")
+         hint="find the four roots of E_r I_r k^4 + k_f - m_r omega^2 = 0 (np.roots, k_f from "
+              "rv.foundation_stiffness), keep the two with Re k < 0 and of these the one with the "
+              "smaller decay rate |Re k|; its wavelength is 2 pi / |Im k|")
 
 register("02.5", "stretch", "numeric", "propagation bands of the super-elastic booted-sleeper track",
          expected=_super_elastic_crossings,
