@@ -16,14 +16,22 @@ def _kmh(v):
 
 
 # ---------------------------------------------------------------- 07.1: f = v / lambda
-register("07.1", "warm-up", "numeric", "the roughness wavelength that excites the 100 Hz band at 80 km/h",
-         expected=lambda: _kmh(80.0) / 100.0,
-         solution=lambda: 80 / 3.6 / 100,
-         wrong=(lambda: 80 / 100,                    # km/h not converted to m/s
-                lambda: 100 / (80 / 3.6),            # f / v, upside down
-                lambda: 80 * 3.6 / 100),             # converted the wrong way
-         unit="m", rtol=1e-3,
-         hint="lambda = v / f, with v in m/s (divide km/h by 3.6)")
+def _band_wavelengths(speed_kmh, centre):
+    _, lower, upper = rv.third_octave_bands(centre, centre)
+    v = _kmh(speed_kmh)
+    return [float(v / upper[0]), float(v / lower[0])]
+
+
+register("07.1", "warm-up", "numeric", "the roughness wavelengths that excite the 40 Hz band at 120 km/h",
+         expected=lambda: _band_wavelengths(120.0, 40.0),
+         solution=lambda: [120 / 3.6 / (40 * 10 ** 0.05), 120 / 3.6 / (40 * 10 ** -0.05)],
+         wrong=(lambda: [120 / (40 * 10 ** 0.05), 120 / (40 * 10 ** -0.05)],   # km/h not converted
+                lambda: _band_wavelengths(120.0, 40.0)[::-1],                   # longest first
+                lambda: 120 / 3.6 / 40,                                         # the centre only
+                lambda: _band_wavelengths(80.0, 40.0)),                         # the wrong speed
+         unit="m", rtol=1e-2,
+         hint="lambda = v / f with v in m/s (divide km/h by 3.6); the upper band edge gives the "
+              "shortest wavelength")
 
 
 # ---------------------------------------------------------------- 07.2: interpolate the ISO 3095 table
