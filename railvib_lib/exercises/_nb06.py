@@ -128,22 +128,36 @@ register("06.4", "stretch", "numeric", "the pinned-pinned split with the super-e
          wrong=(lambda: _split(100e6, "timoshenko"),   # the rail pad's split
                 lambda: _split(20e6, "euler"),         # an Euler rail
                 lambda: -_split(20e6, "timoshenko")),  # above a sleeper over mid-span
-         unit="dB", rtol=2e-2,
+         unit="dB", rtol=0.0, atol=0.05,          # dB: an absolute tolerance
          hint="the notebook's split function with a pad of 20e6 * L N/m per support and the Timoshenko rail; "
               "mid-span over above a sleeper, in dB")
 
 
 # ---------------------------------------------------------------- 06.5 sleeper passing
+def _lower_two_mass():
+    """Lower undamped natural frequency (Hz) of the booted sleeper's two-mass system, per metre:
+    the rail m_r on the pad k_p over the sleeper rho_l on the boot k_b (numpy eigenvalues)."""
+    track = rv.paper_track("booted_sleeper")
+    kp, kb = track.pad.stiffness, track.bearing.stiffness
+    stiffness = np.array([[kp, -kp], [-kp, kp + kb]])
+    mass = np.diag([track.rail.mass_per_length, track.mass])
+    w2 = np.linalg.eigvals(np.linalg.solve(mass, stiffness)).real
+    return float(np.sqrt(w2.min()) / (2 * np.pi))
+
+
 def _coincidence_speed():
-    return float(rv.natural_frequency(rv.paper_track("booted_sleeper")) * SPACING * 3.6)
+    return _lower_two_mass() * SPACING * 3.6
 
 
 register("06.5", "warm-up", "numeric",
          "the speed at which sleeper passing excites the booted-sleeper resonance",
          expected=_coincidence_speed,
-         solution=lambda: 45.94 * 0.6 * 3.6,
-         wrong=(lambda: _coincidence_speed() / 3.6,            # m/s
+         solution=lambda: 41.741 * 0.6 * 3.6,
+         wrong=(lambda: float(rv.natural_frequency(rv.paper_track("booted_sleeper"))) * SPACING * 3.6,
+                # the paper's estimate sqrt(k_b / rho_l) / 2 pi instead of the resonance
+                lambda: _coincidence_speed() / 3.6,            # m/s
                 lambda: _coincidence_speed() * 2 * np.pi,      # omega instead of f
-                lambda: 3.6 * 45.94 / 0.6),                    # f / L
+                lambda: 3.6 * 41.741 / 0.6),                   # f / L
          unit="km/h", rtol=5e-3,
-         hint="the sleeper-passing frequency is v / L; v in m/s is f L, and 1 m/s = 3.6 km/h")
+         hint="use the lower two-mass frequency f (the T_F peak), not sqrt(k_b / rho_l) / 2 pi; "
+              "the sleeper-passing frequency is v / L, so v = f L in m/s, and 1 m/s = 3.6 km/h")
