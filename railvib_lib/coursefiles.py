@@ -18,7 +18,7 @@ SOLUTION_OPEN = "<details><summary>Solution (click to show)</summary>"
 _FENCE = re.compile(r"```python\n(.*?)```", re.S)
 CHECK_CALL = re.compile(r"""check\(\s*["'](\d\d\.\d+)["']""")
 
-__all__ = ["NOTEBOOK_DIR", "SOLUTION_OPEN", "notebooks", "tags", "is_solution", "is_check",
+__all__ = ["NOTEBOOK_DIR", "SOLUTION_OPEN", "notebooks", "tags", "is_solution", "is_check", "command_line",
            "is_answer", "solution_code", "check_key"]
 
 
@@ -57,3 +57,15 @@ def check_key(cell):
     """The exercise key ``"NN.K"`` a check cell checks, or None."""
     m = CHECK_CALL.search(_source(cell))
     return m.group(1) if m else None
+
+
+def command_line(argv, module: str, doc: str, out_help: str, write, written_what: str) -> int:
+    """The shared ``python -m railvib_lib.<module> --out DIR`` command of the student edition and the export."""
+    import argparse
+
+    parser = argparse.ArgumentParser(prog=f"python -m railvib_lib.{module}", description=doc.splitlines()[0])
+    parser.add_argument("--out", required=True, help=out_help)
+    args = parser.parse_args(argv)
+    written = write(args.out)
+    print(f"wrote {len(written)} {written_what} into {args.out}")
+    return 0

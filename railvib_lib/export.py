@@ -8,12 +8,11 @@ as it does in JupyterLab, Voila and on GitHub.
 
 from __future__ import annotations
 
-import argparse
 from pathlib import Path
 
 import nbformat
 
-from .coursefiles import NOTEBOOK_DIR, notebooks
+from .coursefiles import NOTEBOOK_DIR, command_line, notebooks
 
 __all__ = ["export_html"]
 
@@ -37,12 +36,7 @@ def export_html(out_dir, source_dir=None) -> list:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m railvib_lib.export", description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="folder for the HTML pages")
-    args = parser.parse_args(argv)
-    written = export_html(args.out)
-    print(f"wrote {len(written)} HTML pages into {args.out}")
-    return 0
+    return command_line(argv, "export", __doc__, "folder for the HTML pages", export_html, "HTML pages")
 
 
 if __name__ == "__main__":

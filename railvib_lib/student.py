@@ -8,13 +8,12 @@ stay as they are.
 
 from __future__ import annotations
 
-import argparse
 import shutil
 from pathlib import Path
 
 import nbformat
 
-from .coursefiles import NOTEBOOK_DIR, is_check, is_solution, notebooks
+from .coursefiles import NOTEBOOK_DIR, command_line, is_check, is_solution, notebooks
 
 __all__ = ["student_notebook", "write_student_edition"]
 
@@ -64,12 +63,8 @@ def write_student_edition(out_dir, source_dir=None) -> list:
 
 
 def main(argv=None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m railvib_lib.student", description=__doc__.splitlines()[0])
-    parser.add_argument("--out", required=True, help="folder to write the student edition into")
-    args = parser.parse_args(argv)
-    written = write_student_edition(args.out)
-    print(f"wrote {len(written)} notebooks and railvib_lib into {args.out}")
-    return 0
+    return command_line(argv, "student", __doc__, "folder to write the student edition into",
+                        write_student_edition, "notebooks and railvib_lib")
 
 
 if __name__ == "__main__":
