@@ -309,10 +309,10 @@ def eq12(eq9_, eq10_, eq11_, eq4_, eq8_):
     sub = {e.lhs: e.rhs for e in eq10_}
     branch = eq9_.rhs.subs(sub)
     half_integral = sum(-c / kk for c, kk in ((sub[C1], k1), (sub[C2], k2)))
-    check = sp.integrate(branch.subs({k1: -sp.Symbol("a1", positive=True),
-                                      k2: -sp.Symbol("a2", positive=True)}), (z, 0, sp.oo))
-    assert sp.simplify(check - half_integral.subs({k1: -sp.Symbol("a1", positive=True),
-                                                   k2: -sp.Symbol("a2", positive=True)})) == 0
+    # check it with sympy's integral, for decaying waves k = -a (a > 0)
+    decaying = {k1: -sp.Symbol("a1", positive=True), k2: -sp.Symbol("a2", positive=True)}
+    integral = sp.integrate(branch.subs(decaying), (z, 0, sp.oo))
+    assert sp.simplify(integral - half_integral.subs(decaying)) == 0
     rail_integral = sp.factor(sp.simplify(2 * half_integral / F))
     after = sp.simplify(rail_integral.subs(k2, sp.I * k1))
     # only k1^4 is left, so any fourth root of lambda will do here: the root choice does not matter
@@ -324,10 +324,11 @@ def eq12(eq9_, eq10_, eq11_, eq4_, eq8_):
     m_r = sp.Symbol("m_r", positive=True)
     bearing_m = sp.factor(bearing.subs(rho_r, m_r / A_r))
     pad_m = sp.factor(pad.subs(rho_r, m_r / A_r))
-    delta = sp.fraction(sp.together(bearing_m))[1]
+    delta = sp.expand(sp.fraction(sp.together(bearing_m))[1])
+    if delta.could_extract_minus_sign():
+        delta = -delta
     return SimpleNamespace(rail_integral=rail_integral, rail_integral_lambda=after,
-                           bearing=bearing_m, pad=pad_m, delta=sp.expand(-delta) if
-                           sp.expand(delta).could_extract_minus_sign() else sp.expand(delta),
+                           bearing=bearing_m, pad=pad_m, delta=delta,
                            eq12=sp.Eq(F_b, F * bearing_m), m_r=m_r)
 
 
