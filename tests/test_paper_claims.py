@@ -144,9 +144,11 @@ def test_pad_force_peaks_near_200_and_100_hz(support):
     super-elastic rail-fastener ... at about 100Hz." The model: 224.7 / 210.3 Hz (12 % / 5 % above 200 Hz)
     and 102.4 / 94.2 Hz (within 6 % of 100 Hz)."""
     for fastener in FASTENERS:
-        got = F[np.argmax(rv.pad_force_transmissibility(paper_track(support, fastener), F))]
-        reference = F[np.argmax(np.abs(two_mass(support, fastener, F)[0]))]
+        curve = rv.pad_force_transmissibility(paper_track(support, fastener), F)
+        reference_curve = np.abs(two_mass(support, fastener, F)[0])
+        got, reference = F[np.argmax(curve)], F[np.argmax(reference_curve)]
         assert got == pytest.approx(reference, abs=0.011)
+        assert curve.max() == pytest.approx(reference_curve.max(), rel=1e-9)  # and its height (3.1 to 3.9)
         assert got == pytest.approx(PAD_PEAK[support, fastener], abs=0.011)
         # the damped peak sits just above the undamped upper two-mass frequency (by 0.2 % at most)
         upper = undamped_two_mass_frequencies(support, fastener)[1]
@@ -192,9 +194,12 @@ def test_infrastructure_force_has_peaks_at_the_pad_peaks(support):
         t = paper_track(support, fastener)
         tf, tp = rv.force_transmissibility(t, F), rv.pad_force_transmissibility(t, F)
         peaks = F[local_maxima(tf)]
-        reference = F[local_maxima(np.abs(two_mass(support, fastener, F)[1]))]
+        reference_curve = np.abs(two_mass(support, fastener, F)[1])
+        reference = F[local_maxima(reference_curve)]
         assert len(peaks) == 2 and len(reference) == 2
         np.testing.assert_allclose(peaks, reference, atol=0.011)
+        # and their heights (4.1 to 4.9 at the lower peak, 0.04 to 0.86 at the upper one)
+        np.testing.assert_allclose(tf[local_maxima(tf)], reference_curve[local_maxima(reference_curve)], rtol=1e-9)
         np.testing.assert_allclose(peaks, TF_PEAKS[support, fastener], atol=0.011)
         lower, _ = undamped_two_mass_frequencies(support, fastener)
         assert 0 < peaks[0] / lower - 1 < 0.006 and peaks[0] < rv.natural_frequency(t)
