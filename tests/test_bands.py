@@ -5,6 +5,7 @@ import pytest
 
 import railvib_lib as rv
 from railvib_lib import PAPER_WHEEL, paper_track
+from test_track import closed_form_receptances, layers, rail_mass
 
 # IEC 61260-1 nominal mid-band frequencies, 10 Hz to 1 kHz, and (for spot checks) the band edges
 NOMINAL = [10, 12.5, 16, 20, 25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315, 400, 500, 630, 800, 1000]
@@ -53,24 +54,83 @@ def test_wavelength_to_frequency_mapping():
     assert ext[-1] == pytest.approx(17.1 + (17.1 - 15.0) / np.log10(40 / 31.5) * np.log10(0.5 / 0.4), abs=1e-9)
 
 
-def test_insertion_loss_of_a_track_against_itself_is_zero():
+# ------------------------------------------------------------------ an independent transfer function
+def wheel_receptance_here(wheel, w):
+    """alpha_w of the wheel M_w on the suspension s = k_s + i omega c_s carrying the bogie M_B, by hand:
+    the bogie's equation M_B (-w^2) X_B = s (X_w - X_B) gives the suspension force s X_w (-M_B w^2) / (s - M_B w^2)."""
+    s = wheel.suspension_stiffness + 1j * w * wheel.suspension_damping
+    bogie = s * (-wheel.bogie_mass * w**2) / (s - wheel.bogie_mass * w**2) if wheel.bogie_mass else 0.0
+    return 1.0 / (-wheel.mass * w**2 + bogie)
+
+
+def transfer_here(track, wheel, f, quantity):
+    """F/R (interaction) or F_b/R (transmitted), N/m, with no railvib_lib call: Eq. (17) from the wheel
+    above, the contact spring 1/k_H and Hetenyi's rail receptance (test_track's closed form); the
+    transmitted force from the total bearing force k_b int X_s dz = k_b (k_p / D) int X_r dz, where
+    int X_r dz = 1 / (k_f - m_r w^2) is the kappa = 0 value of the rail's wavenumber receptance."""
+    w, kp, kb, d = layers(track, f)
+    xr, _ = closed_form_receptances(track, f, 0.0)
+    force = 1.0 / (wheel_receptance_here(wheel, w) + xr + 1.0 / wheel.contact_stiffness)
+    if quantity == "interaction":
+        return force
+    kf = kp * (kb - track.mass * w**2) / d
+    return force * kb * (kp / d) / (kf - rail_mass(track.rail) * w**2)
+
+
+def band_mean_square_here(track, wheel, lo, hi, quantity, n=4001):
+    """<|H|^2> over [lo, hi] by the trapezoid rule on n points, (N/m)^2."""
+    f = np.linspace(lo, hi, n)
+    return np.trapezoid(np.abs(transfer_here(track, wheel, f, quantity)) ** 2, f) / (hi - lo)
+
+
+def roughness_level_here(spectrum, wavelength):
+    """The spectrum (wavelengths in m, dB re 1 um) read at one wavelength, linear in log10(lambda)."""
+    lam, lev = (np.asarray(a, dtype=float) for a in spectrum)
+    order = np.argsort(lam)
+    return float(np.interp(np.log10(wavelength), np.log10(lam[order]), lev[order]))
+
+
+PAIRS = [("booted_sleeper", "super_elastic", "rail_pad"), ("floating_slab", "super_elastic", "rail_pad"),
+         ("floating_slab", "rail_pad", "super_elastic")]
+
+
+def test_the_transfer_function_here_is_the_library_one():
+    """The hand-built H above is itself checked at single frequencies, so that a failure below is in the bands."""
+    f = np.array([1.0, 8.0, 31.5, 97.0, 210.0, 640.0, 1000.0])
+    for support, fastener, _ in PAIRS:
+        t = paper_track(support, fastener)
+        for quantity in ("transmitted", "interaction"):
+            got = rv.transfer_function(t, PAPER_WHEEL, f, quantity)
+            here = transfer_here(t, PAPER_WHEEL, f, quantity)
+            np.testing.assert_allclose(np.abs(got), np.abs(here), rtol=1e-9)
+
+
+@pytest.mark.parametrize("quantity", ["transmitted", "interaction"])
+def test_insertion_loss_against_an_independent_band_average(quantity):
+    """IL = 10 log10(<|H_ref|^2> / <|H|^2>) in each band, both averages by the trapezoid rule of H built here."""
     bands = rv.third_octave_bands(10, 1000)
-    t = paper_track("floating_slab", "super_elastic")
-    np.testing.assert_allclose(rv.insertion_loss(t, t, PAPER_WHEEL, bands), 0.0, atol=1e-12)
+    for support, fastener, reference in PAIRS:
+        t, ref = paper_track(support, fastener), paper_track(support, reference)
+        il = rv.insertion_loss(t, ref, PAPER_WHEEL, bands, quantity)
+        expected = [10 * np.log10(band_mean_square_here(ref, PAPER_WHEEL, lo, hi, quantity)
+                                  / band_mean_square_here(t, PAPER_WHEEL, lo, hi, quantity))
+                    for lo, hi in zip(bands[1], bands[2])]
+        np.testing.assert_allclose(il, expected, atol=1e-4)
+        assert np.max(np.abs(il)) > 3.0  # the two tracks differ by several dB somewhere: not a 0 = 0 test
 
 
-def test_insertion_loss_is_the_difference_of_band_levels_whatever_the_roughness():
-    bands = rv.third_octave_bands(100, 1000)
-    track, ref = paper_track("booted_sleeper", "super_elastic"), paper_track("booted_sleeper", "rail_pad")
-    il = rv.insertion_loss(track, ref, PAPER_WHEEL, bands)
-    lam, lev = rv.ISO3095_ROUGHNESS_LIMIT
-    for spectrum in (rv.ISO3095_ROUGHNESS_LIMIT, (lam, lev + 20.0), (lam, lev[::-1])):  # other levels and shapes
-        for v in (20.0, 35.0):
-            diff = (rv.band_force_levels(ref, PAPER_WHEEL, bands, v, spectrum)
-                    - rv.band_force_levels(track, PAPER_WHEEL, bands, v, spectrum))
-            ok = np.isfinite(diff)
-            assert ok.sum() >= 5
-            np.testing.assert_allclose(diff[ok], il[ok], atol=1e-9)
+def test_insertion_loss_vanishes_where_the_wheel_mass_governs():
+    """A known answer: far below the track's resonances the wheel's inertia sets the contact force,
+    F = R / (alpha_w + alpha_r + alpha_c) -> R / alpha_w whatever the track (|alpha_w| ~ 1 / (M omega^2)
+    grows without bound while alpha_r and alpha_c stay finite), and F_b / F -> 1. So every IL tends to 0 dB,
+    and its leading term is proportional to omega^2: IL / f_c^2 is the same in each band near 1 Hz."""
+    bands = rv.third_octave_bands(1, 2)
+    for support, fastener, reference in PAIRS:
+        t, ref = paper_track(support, fastener), paper_track(support, reference)
+        for quantity in ("transmitted", "interaction"):
+            il = rv.insertion_loss(t, ref, PAPER_WHEEL, bands, quantity)
+            assert np.all(np.abs(il) < 0.05) and abs(il[0]) < 0.01, (support, quantity, il)
+            np.testing.assert_allclose(il / bands[0] ** 2, il[0] / bands[0][0] ** 2, rtol=0.05)
 
 
 def test_insertion_loss_depends_on_the_band_integration():
@@ -90,8 +150,34 @@ def test_narrow_band_matches_the_single_frequency_ratio():
     f0 = np.array([35.0, 97.0, 180.0, 640.0])
     narrow = (f0, f0 * (1 - 1e-5), f0 * (1 + 1e-5))
     track, ref = paper_track("floating_slab", "super_elastic"), paper_track("floating_slab", "rail_pad")
-    expected = 20 * np.log10(rv.transmitted_force(ref, PAPER_WHEEL, f0) / rv.transmitted_force(track, PAPER_WHEEL, f0))
+    expected = 20 * np.log10(np.abs(transfer_here(ref, PAPER_WHEEL, f0, "transmitted"))
+                             / np.abs(transfer_here(track, PAPER_WHEEL, f0, "transmitted")))
     np.testing.assert_allclose(rv.insertion_loss(track, ref, PAPER_WHEEL, narrow), expected, atol=1e-6)
+
+
+def test_band_levels_against_an_independent_route_whatever_the_roughness():
+    """L = L_R(v / f_c) + 10 log10(<|H|^2> 1e-12) for each track, with the roughness read here and H built here;
+    so the insertion loss, whatever the roughness's level and shape, is their difference."""
+    bands = rv.third_octave_bands(100, 1000)
+    track, ref = paper_track("booted_sleeper", "super_elastic"), paper_track("booted_sleeper", "rail_pad")
+    il = rv.insertion_loss(track, ref, PAPER_WHEEL, bands)
+    lam, lev = rv.ISO3095_ROUGHNESS_LIMIT
+    for spectrum in (rv.ISO3095_ROUGHNESS_LIMIT, (lam, lev + 20.0), (lam, lev[::-1])):  # other levels and shapes
+        for v in (20.0, 35.0):
+            levels = {}
+            for name, t in (("track", track), ("ref", ref)):
+                levels[name] = rv.band_force_levels(t, PAPER_WHEEL, bands, v, spectrum)
+                for i, (fc, lo, hi) in enumerate(zip(*bands)):
+                    if not lam.min() <= v / fc <= lam.max():
+                        assert np.isnan(levels[name][i])
+                        continue
+                    expected = (roughness_level_here(spectrum, v / fc)
+                                + 10 * np.log10(band_mean_square_here(t, PAPER_WHEEL, lo, hi, "transmitted") * 1e-12))
+                    assert levels[name][i] == pytest.approx(expected, abs=1e-4)
+            diff = levels["ref"] - levels["track"]
+            ok = np.isfinite(diff)
+            assert ok.sum() >= 5
+            np.testing.assert_allclose(diff[ok], il[ok], atol=1e-9)
 
 
 def test_band_force_level_against_brute_force_average():

@@ -120,16 +120,17 @@ def closed_form_receptances(track: Track, f, z):
 
 
 # --------------------------------------------------------------------------- wavenumber integral
-def wavenumber_integral(track: Track, f: float, z: float, which: str = "rail", ei=None):
+def wavenumber_integral(track: Track, f: float, z: float, which: str = "rail", ei=None, kp=None):
     """X_r(z) or X_s(z) = (1/2 pi) int e^{i kappa z} X(kappa) d kappa by quadrature: (value, tail bound).
 
     X(kappa) solves Eqs. (2)-(3) in the wavenumber domain, the 2 x 2 field system
         (EI kappa^4 + k_p - m_r omega^2) X_r - k_p X_s = F,   -k_p X_r + (k_p + k_b - rho_l omega^2) X_s = 0,
     by Cramer's rule, with EI(1 + i eta_r), k_p and k_b built here: neither k_f (Eq. 4) nor Eq. (11)
-    is used. ``ei`` overrides EI (e.g. a wrong sign of the loss factor, for a test that must fail).
+    is used. ``ei`` overrides EI (e.g. a wrong sign of the loss factor, for a test that must fail);
+    ``kp`` overrides the pad's k_p at this frequency (a frequency-dependent pad, evaluated by the test).
     """
     w = 2 * math.pi * f
-    kp = complex(layer_k(track.pad, w))
+    kp = complex(layer_k(track.pad, w)) if kp is None else complex(kp)
     kb = complex(layer_k(track.bearing, w))
     d = kp + kb - track.mass * w**2
     ei = rail_ei(track.rail) if ei is None else ei
@@ -451,6 +452,12 @@ def test_frequency_dependent_layer():
     # the total forces: Eq. (12) is the two-mass system (rail m_r on k_p(f), mass rho_l on k_b)
     delta = kp * (kb - 300.0 * w**2) - m * w**2 * d
     np.testing.assert_allclose(rv.force_transmissibility(t, f), np.abs(kp * kb / delta), rtol=1e-12)
+    # ... and against the wavenumber integral of the 2 x 2 field system (no Hetenyi, no k_f), k_p(f) from g here
+    for i, fi in enumerate(f):
+        for j, zj in enumerate(z):
+            for which, got in (("rail", rv.rail_receptance(t, fi, zj)), ("mass", rv.mass_receptance(t, fi, zj))):
+                expected, tail = wavenumber_integral(t, fi, zj, which, kp=g(fi))
+                assert abs(got - expected) <= 1e-7 * abs(xr[i, 0]) + tail, (fi, zj, which)
     # the stiffening is seen: at 450 Hz the pad is 3.25 times as stiff as at 0 Hz, and X_r differs from a constant pad
     const = Track(CHN60, Layer(20e6, 0.25), 300.0, Layer(25e6, 0.25))
     assert abs(rv.rail_receptance(const, 450.0) / xr[-1, 0] - 1) > 0.01
