@@ -103,6 +103,11 @@ def test_the_transfer_function_here_is_the_library_one():
             got = rv.transfer_function(t, PAPER_WHEEL, f, quantity)
             here = transfer_here(t, PAPER_WHEEL, f, quantity)
             np.testing.assert_allclose(np.abs(got), np.abs(here), rtol=1e-9)
+        # ... and so are the wheel module's own functions, for a roughness of 1 m
+        np.testing.assert_allclose(rv.interaction_force(t, PAPER_WHEEL, f, roughness=1.0),
+                                   transfer_here(t, PAPER_WHEEL, f, "interaction"), rtol=1e-9)
+        np.testing.assert_allclose(rv.transmitted_force(t, PAPER_WHEEL, f, roughness=1.0),
+                                   np.abs(transfer_here(t, PAPER_WHEEL, f, "transmitted")), rtol=1e-9)
 
 
 @pytest.mark.parametrize("quantity", ["transmitted", "interaction"])
