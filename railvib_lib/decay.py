@@ -37,6 +37,7 @@ from ._validation import (
     real_array,
     show,
 )
+from .bands import _check_bands
 from .discrete import DiscreteTrack, discrete_rail_receptance
 from .parameters import Track
 from .track import rail_receptance, wavenumbers
@@ -167,37 +168,6 @@ def _check_length(track: DiscreteTrack, positions: np.ndarray, name: str = "trac
             f"({show(round((positions[-1] + 0.5) * track.spacing, 6))} m), but its last sleeper is at {half} spans "
             f"(n_sleepers = {track.n_sleepers}). Use n_sleepers >= {2 * need + 1}."
         )
-
-
-def _check_bands(bands):
-    """(centres, lower, upper) from third_octave_bands, as 1-D float arrays with 0 < lower < upper."""
-    what = ("the triple (centres, lower, upper) of band centres and band edges in Hz, "
-            "as returned by third_octave_bands")
-    parts = None
-    if bands is not None and not isinstance(bands, (str, bytes, bool, np.bool_)):
-        try:
-            parts = tuple(bands)
-        except TypeError:
-            parts = None
-    if parts is None or len(parts) != 3:
-        raise ValueError(f"bands must be {what}; got bands = {show(bands)}.")
-    names = ("bands[0] (the band centres)", "bands[1] (the lower band edges)", "bands[2] (the upper band edges)")
-    centres, lower, upper = (np.atleast_1d(real_array(n, p, "Hz", "a number or a 1-D array of frequencies"))
-                             for n, p in zip(names, parts))
-    if not (centres.shape == lower.shape == upper.shape) or centres.size == 0:
-        raise ValueError(f"bands must be {what}: three arrays of one length, at least one band; got "
-                         f"{centres.size} centres, {lower.size} lower edges and {upper.size} upper edges.")
-    for n, arr in zip(names, (centres, lower, upper)):
-        bad = np.flatnonzero(~np.isfinite(arr) | (arr <= 0.0))
-        if bad.size:
-            raise ValueError(f"{n} must be finite and greater than zero (in Hz); got {show(arr[bad[0]])} Hz "
-                             f"in band {int(bad[0])} (counting from 0).")
-    bad = np.flatnonzero(lower >= upper)
-    if bad.size:
-        i = int(bad[0])
-        raise ValueError(f"bands: each lower band edge must be below its upper edge; band {i} (counting from 0) "
-                         f"has lower = {show(lower[i])} Hz and upper = {show(upper[i])} Hz.")
-    return centres, lower, upper
 
 
 # --------------------------------------------------------------------------------------------
