@@ -160,24 +160,25 @@ def test_narrow_band_matches_the_single_frequency_ratio():
     np.testing.assert_allclose(rv.insertion_loss(track, ref, PAPER_WHEEL, narrow), expected, atol=1e-6)
 
 
-def test_band_levels_against_an_independent_route_whatever_the_roughness():
+@pytest.mark.parametrize("quantity", ["transmitted", "interaction"])
+def test_band_levels_against_an_independent_route_whatever_the_roughness(quantity):
     """L = L_R(v / f_c) + 10 log10(<|H|^2> 1e-12) for each track, with the roughness read here and H built here;
     so the insertion loss, whatever the roughness's level and shape, is their difference."""
     bands = rv.third_octave_bands(100, 1000)
     track, ref = paper_track("booted_sleeper", "super_elastic"), paper_track("booted_sleeper", "rail_pad")
-    il = rv.insertion_loss(track, ref, PAPER_WHEEL, bands)
+    il = rv.insertion_loss(track, ref, PAPER_WHEEL, bands, quantity)
     lam, lev = rv.ISO3095_ROUGHNESS_LIMIT
     for spectrum in (rv.ISO3095_ROUGHNESS_LIMIT, (lam, lev + 20.0), (lam, lev[::-1])):  # other levels and shapes
         for v in (20.0, 35.0):
             levels = {}
             for name, t in (("track", track), ("ref", ref)):
-                levels[name] = rv.band_force_levels(t, PAPER_WHEEL, bands, v, spectrum)
+                levels[name] = rv.band_force_levels(t, PAPER_WHEEL, bands, v, spectrum, quantity=quantity)
                 for i, (fc, lo, hi) in enumerate(zip(*bands)):
                     if not lam.min() <= v / fc <= lam.max():
                         assert np.isnan(levels[name][i])
                         continue
                     expected = (roughness_level_here(spectrum, v / fc)
-                                + 10 * np.log10(band_mean_square_here(t, PAPER_WHEEL, lo, hi, "transmitted") * 1e-12))
+                                + 10 * np.log10(band_mean_square_here(t, PAPER_WHEEL, lo, hi, quantity) * 1e-12))
                     assert levels[name][i] == pytest.approx(expected, abs=1e-4)
             diff = levels["ref"] - levels["track"]
             ok = np.isfinite(diff)
