@@ -5,7 +5,13 @@ Cell tags (``cell.metadata.tags``):
 * ``answer``: the student's cell, ``answer_K = None``;
 * ``check``: ``_ = check("NN.K", answer_K)``;
 * ``solution``: a markdown cell, the model answer folded in ``<details>``,
-  its code in a ```` ```python ```` fence.
+  its code in a ```` ```python ```` fence; a paragraph starting ``**Written answer.**`` is the
+  model answer to the exercise's written part;
+* ``written``: a markdown cell after the check, ``**Your answer (NN.K):** *...*``, where the
+  student writes the answer to a "why / explain / predict" prompt;
+* ``lecturer``: any cell that states an answer (a result printed after the exercise, a summary
+  that quotes it). It stays in the lecturer's copy and leaves the student edition with the
+  solutions.
 """
 
 from __future__ import annotations
@@ -17,9 +23,12 @@ NOTEBOOK_DIR = Path(__file__).resolve().parent.parent / "notebooks"
 SOLUTION_OPEN = "<details><summary>Solution (click to show)</summary>"
 _FENCE = re.compile(r"```python\n(.*?)```", re.S)
 CHECK_CALL = re.compile(r"""check\(\s*["'](\d\d\.\d+)["']""")
+WRITTEN = re.compile(r"\*\*Your answer \((\d\d\.\d+)\):\*\*")
+WRITTEN_ANSWER = re.compile(r"\*\*Written answer\.\*\*(.*?)(?=```|</details>|\n\n\*\*|$)", re.S)
 
 __all__ = ["NOTEBOOK_DIR", "SOLUTION_OPEN", "notebooks", "tags", "is_solution", "is_check", "command_line",
-           "is_answer", "solution_code", "check_key"]
+           "is_answer", "solution_code", "check_key", "is_written", "is_lecturer", "written_key",
+           "written_answer", "for_students"]
 
 
 def notebooks(directory=None):
@@ -46,6 +55,31 @@ def is_check(cell) -> bool:
 
 def is_answer(cell) -> bool:
     return cell.get("cell_type") == "code" and "answer" in tags(cell)
+
+
+def is_written(cell) -> bool:
+    return cell.get("cell_type") == "markdown" and "written" in tags(cell)
+
+
+def is_lecturer(cell) -> bool:
+    return "lecturer" in tags(cell)
+
+
+def for_students(cell) -> bool:
+    """Whether a cell belongs in the student edition (not a solution, not a lecturer's cell)."""
+    return not (is_solution(cell) or is_lecturer(cell))
+
+
+def written_key(cell):
+    """The exercise key ``"NN.K"`` of a written-answer cell, or None."""
+    m = WRITTEN.search(_source(cell))
+    return m.group(1) if m else None
+
+
+def written_answer(cell) -> str:
+    """The model written answer in a solution cell (its ``**Written answer.**`` paragraph), or ""."""
+    m = WRITTEN_ANSWER.search(_source(cell))
+    return m.group(1).strip() if m else ""
 
 
 def solution_code(cell) -> str:

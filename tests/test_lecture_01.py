@@ -154,14 +154,39 @@ def test_the_rail_mass_argument_is_gone_and_the_density_is_rounded():
 def test_exercise_tolerances_and_hints_a_student_can_act_on(capsys):
     from railvib_lib.exercises import check
     from railvib_lib.exercises._core import exercise
+    from railvib_lib.symbols import k_b, k_p
 
     assert check("01.3", 8.6e6)                 # two significant figures pass (the statement: 1 %)
     assert not check("01.3", 8.0e6)
     assert "within 1 %" in _markdown()
     hint = exercise("01.5").hint
-    assert "simultaneous=True" in hint and "positive=True" in hint and "first" in hint
-    assert check("01.4", [19.5, 54.0, 29.8])    # 0.1 Hz answers pass
+    assert "simultaneous=True" in hint and "first" not in hint and "only then" in hint
+    # issue 21: a student's own sp.Symbol('eta') (no assumptions) is the same eta to the check
+    eta = sp.Symbol("eta")
+    assert check("01.5", 1 / (1 / (k_p * (1 + sp.I * eta)) + 1 / (sp.I * eta * k_b)))
+    statement = next("".join(c["source"]) for c in _cells()
+                     if "".join(c["source"]).startswith("**Exercise 01.5 "))
+    assert "another symbol" not in statement and "any symbol named `eta`" in statement
+    assert check("01.4", [27.6, 76.3, 42.1])    # 0.1 Hz answers pass
+    assert not check("01.4", [27.5, 76.3, 42.1])
     capsys.readouterr()
+
+
+def test_exercise_01_4_asks_for_a_track_the_lecture_does_not_print():
+    """Issue 21: the lecture prints the paper's slab edges (19.5, 54.0, 29.8 Hz), once 01.4's answer."""
+    from railvib_lib.coursefiles import for_students
+    from railvib_lib.exercises import answer_key
+
+    answer = np.ravel(answer_key.expected("01.4"))
+    assert np.allclose(answer, [27.6, 76.3, 42.1], atol=0.05)
+    numbers = []
+    for cell in _cells():
+        if not for_students(cell) or "answer" in cell.get("metadata", {}).get("tags", []):
+            continue
+        text = "".join(cell["source"]) + _text(cell)
+        numbers += [float(x) for x in re.findall(r"(?<![\w.])\d+\.\d+", text)]
+    for value in answer:
+        assert all(abs(x - value) > 0.005 * value for x in numbers), value
 
 
 def test_solutions_print_no_false_precision():

@@ -172,22 +172,34 @@ def test_a7_exercise_02_1_sits_in_sect_4_after_eqs_9_10():
 
 
 def test_c1_the_answer_to_02_5_is_printed_nowhere_in_the_student_edition():
-    from railvib_lib.coursefiles import is_check, is_solution
-    from railvib_lib.exercises import expected
+    from railvib_lib.coursefiles import for_students, is_check
+    from railvib_lib.exercises.answer_key import expected
 
     statement = next("".join(c["source"]) for c in cells()
                      if "".join(c["source"]).startswith("**Exercise 02.5 "))
-    assert "paper_track" not in statement and "rv.Layer(50e6, 0.25)" in statement  # not printed in Sect. 7
+    assert "paper_track" not in statement and "rv.Layer(50e6, 0.25), 400.0" in statement  # not Sect. 7
     answer = np.ravel(expected("02.5"))
     numbers = []
     for cell in cells():
-        if is_check(cell) or is_solution(cell):  # the student edition drops both
+        if is_check(cell) or not for_students(cell):  # the student edition drops these
             continue
         for out in cell.get("outputs", []):
             text = "".join(out.get("text", "")) + "".join(out.get("data", {}).get("text/plain", ""))
             numbers += [float(x) for x in re.findall(r"(?<![\w.])\d+\.\d+", text)]
-    for value in answer[1:]:  # the first cut-on hardly depends on the pad (41.9 Hz on every pad)
+    for value in answer:  # issue 21: the first cut-on too (the old track's, 41.9 Hz, is printed)
         assert all(abs(x - value) > 0.005 * value for x in numbers), value
+
+
+def test_issue21_the_point_receptance_and_02_1s_zero_are_not_shown_to_students():
+    from railvib_lib.coursefiles import for_students
+
+    shown = [c for c in cells() if for_students(c)]
+    latex = "".join("".join(o.get("data", {}).get("text/latex", "")) for c in shown
+                    for o in c.get("outputs", []))
+    assert "\\frac{X_{r}{\\left(0 \\right)}}{F}" not in latex
+    assert "k_1k_2(k_1+k_2)" not in "".join("".join(c["source"]) for c in shown)
+    text = "".join("".join(o.get("text", "")) for c in shown for o in c.get("outputs", []))
+    assert "2.54" not in text                     # 02.1's answer, 2.54 m
 
 
 def test_b1_b2_the_fig_3_comparison_is_between_different_bands_and_the_numbers_hold():

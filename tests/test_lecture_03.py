@@ -94,7 +94,7 @@ def _stream_outputs(path):
 @pytest.mark.parametrize("path", [LECTURE, COMPANION], ids=lambda p: p.name)
 def test_no_output_gives_away_the_answer_of_exercise_03_3(path):
     """The crossing of the slab with the soft fastener (Ex. 03.3) is printed nowhere, nor its ratio."""
-    from railvib_lib.exercises import expected
+    from railvib_lib.exercises.answer_key import expected
 
     answer = expected("03.3")
     ratio = answer / rv.natural_frequency(rv.paper_track("floating_slab"))
@@ -104,7 +104,7 @@ def test_no_output_gives_away_the_answer_of_exercise_03_3(path):
 
 
 def test_the_fig2_legend_prints_no_crossing_frequency():
-    from railvib_lib.exercises import expected
+    from railvib_lib.exercises.answer_key import expected
 
     fig = nb03.fig2_with_crossings(np.geomspace(1.0, 600.0, 200))
     labels = [text.get_text() for ax in fig.axes for text in ax.get_legend().get_texts()]
@@ -170,3 +170,32 @@ def test_band_edges_are_the_sign_changes_and_start_at_the_pole_without_damping()
         edges, _ = nb03.band_edges(track, f)
         assert len(edges0) == len(edges) == 3 and g0.shape == f.shape
         assert abs(edges0[1] - pole) < 0.011 and edges[1] > pole + 1.0
+
+
+# --------------------------------------------------------------------------- issue 21
+
+def _shipped_texts(path):
+    """Sources and outputs of the cells a student edition keeps (no solution, no lecturer cell)."""
+    for cell in json.loads(path.read_text())["cells"]:
+        tags = cell.get("metadata", {}).get("tags", [])
+        if "solution" in tags or "lecturer" in tags:
+            continue
+        yield "".join(cell["source"])
+        for out in cell.get("outputs", []):
+            yield "".join(out.get("text", "")) + "".join(
+                "".join(out.get("data", {}).get(k, "")) for k in ("text/plain", "text/latex"))
+
+
+@pytest.mark.parametrize("path", [LECTURE, COMPANION], ids=lambda p: p.name)
+def test_the_factor_of_exercise_03_2_is_stated_only_in_its_solution(path):
+    """The companion used to say "by exactly 4^(-1/4) ... at every frequency": 03.2's answer."""
+    power = re.compile(r"[24]\s*\^\s*[({]?\s*-\s*1\s*/\s*4")
+    assert not [t for t in _shipped_texts(path) if power.search(t)], path.name
+
+
+def test_the_lower_mode_is_not_explained_above_exercise_03_4():
+    """Its written part asks why the lower frequency is below f_n: the prose above it does not say."""
+    cells = json.loads(LECTURE.read_text())["cells"]
+    statement = next(i for i, c in enumerate(cells) if "**Exercise 03.4" in "".join(c["source"]))
+    above = "\n".join("".join(c["source"]) for c in cells[:statement] if c["cell_type"] == "markdown")
+    assert "move together on the bearing" not in above

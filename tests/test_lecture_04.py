@@ -83,3 +83,29 @@ def test_frequencies_are_printed_to_a_tenth_of_a_hertz(path):
     false_precision = [m.group(0) for text in _outputs(path)
                        for m in re.finditer(r"(?<![\d.])[1-9]\d*\.\d{2,}\s*Hz", text)]
     assert not false_precision, f"{path.name} prints {false_precision}"
+
+
+# --------------------------------------------------------------------------- issue 21
+
+def test_the_library_hands_over_no_answer_to_exercise_04_3(capsys):
+    """04.3 used to ask for alpha^w, which derivation.wheel_receptance() returns with no argument
+    (and the lecture displays after the exercise). It now asks for X_B/f_w, which neither gives."""
+    from railvib_lib import derivation
+    from railvib_lib.exercises import check
+    from railvib_lib.exercises.answer_key import solution
+
+    assert check("04.3", solution("04.3")) is True
+    assert check("04.3", derivation.wheel_receptance()) is False
+    assert "X_B/f_w" in capsys.readouterr().out   # the mistake is named
+
+
+def test_every_written_exercise_has_its_prompt_and_a_model_answer():
+    from railvib_lib.coursefiles import is_written, written_answer, written_key
+    from railvib_lib.exercises import EXERCISES
+
+    cells = nbformat.read(LECTURE, 4).cells
+    prompts = [written_key(c) for c in cells if is_written(c)]
+    assert prompts == ["04.3", "04.4", "04.5"] == [k for k in sorted(EXERCISES)
+                                                   if k.startswith("04.") and EXERCISES[k].written]
+    answers = [written_answer(c) for c in cells if is_solution(c)]
+    assert [bool(a) for a in answers] == [False, False, True, True, True]

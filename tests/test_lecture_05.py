@@ -86,3 +86,33 @@ def test_solutions_state_no_false_precision():
     nb = nbformat.read(LECTURE, as_version=4)
     for text in stated_outputs(nb).values():
         assert not re.search(r"\d\.\d{2,}\s*(Hz|MN/m²)", text), text
+
+
+# ---------------------------------------------------------------- issue 21 / issue 24 item 2
+def test_05_3_judges_the_pad_resonance_for_every_mass(capsys):
+    """check("05.3", 10.0) said "correct, peak at 150.00 Hz": the edge of a 150-300 Hz window.
+
+    The check now finds the upper mode's interior peak on a wide grid (about 596 Hz at 10 kg/m),
+    so the verdict is monotonic in the mass: wrong below a threshold, right above it.
+    """
+    import numpy as np
+
+    from railvib_lib.exercises import check
+
+    assert check("05.3", 10.0) is False
+    assert "595.8 Hz" in capsys.readouterr().out
+    verdicts = [check("05.3", m) for m in np.geomspace(1.0, 1500.0, 30)]
+    assert verdicts == sorted(verdicts) and verdicts[-1] and not verdicts[0]
+
+
+def test_the_student_edition_shows_no_pad_window_of_05_4():
+    """The lecture printed the whole passing window of 05.4 (21.47-27.16 MN/m²) after the question."""
+    from railvib_lib.student import student_notebook
+
+    for path in (LECTURE, COMPANION):
+        nb = student_notebook(nbformat.read(path, as_version=4))
+        text = "\n".join(c.source for c in nb.cells) + "\n".join(
+            "".join(o.get("text", "")) + "".join(o.get("data", {}).get("text/plain", ""))
+            for c in nb.cells if c.cell_type == "code" for o in c.outputs)
+        assert not re.search(r"(?<![\d.])(21\.[45]|27\.[12])\d*\s*MN/m²", text), path.name
+        assert "window_figure" not in text

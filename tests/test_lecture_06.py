@@ -153,7 +153,7 @@ import json
 import re
 from pathlib import Path
 
-from railvib_lib.exercises import expected
+from railvib_lib.exercises.answer_key import expected
 from railvib_lib.lectures import nb06
 
 LECTURE = Path(__file__).resolve().parents[1] / "notebooks" / "06_discrete_supports.ipynb"

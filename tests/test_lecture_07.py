@@ -105,8 +105,8 @@ def prose():
 
 
 def test_no_output_of_the_lecture_prints_a_fastener_that_answers_exercise_07_4():
-    from railvib_lib.exercises._core import EXERCISES
-    design = EXERCISES["07.4"].property
+    from railvib_lib.exercises import EXERCISES
+    design = EXERCISES["07.4"].judge
     printed = {float(x) for x in re.findall(r"(\d+(?:\.\d+)?)\s*MN/m²", lecture_outputs())}
     assert printed, "the lecture no longer prints any fastener stiffness: the test is blind"
     assert not [kp for kp in printed if design(kp * 1e6)[0]], "an output answers Exercise 07.4"
@@ -187,3 +187,23 @@ def test_the_damper_drags_the_bogie_and_its_loss_lowers_the_peak():
     assert nb07.low_peak_mass(slab, w) < rigid < nb07.low_peak_mass(slab, w, in_phase_only=True)
     assert abs(nb07.low_peak_mass(slab, w) - nb07.low_peak(slab, w)) < 0.002
     assert abs(nb07.bogie_drag(w, 0.0) - 1) < 1e-12          # at rest the bogie moves with the wheel
+
+
+def test_the_shipped_check_module_07_has_no_callable_that_returns_a_passing_answer():
+    """Issue 21: every module-level callable of _nb07, called with no argument, fails every check."""
+    import contextlib
+    import io
+
+    from railvib_lib.exercises import EXERCISES, _nb07, check
+
+    keys = [k for k in EXERCISES if k.startswith("07.")]
+    for name in dir(_nb07):
+        obj = getattr(_nb07, name)
+        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb07.__name__:
+            continue
+        try:
+            value = obj()
+        except TypeError:
+            continue
+        with contextlib.redirect_stdout(io.StringIO()):
+            assert not any(check(k, value) for k in keys), f"_nb07.{name}() passes a check"

@@ -2,8 +2,8 @@
 
 * The student edition (the lecture without its solutions, the companion, the lectures package and the
   library's docstrings) shows no exercise's answer, neither in its prose nor in its outputs.
-* The sympy derivation of Exercise 08.2's closed form (moved here from the companion, which ships
-  with the student edition and so must not print it).
+* The sympy derivation of Exercise 08.2's closed form, and the library's whole-rail ratio against it
+  (moved here from the companion, which ships with the student edition and has no answer key).
 * The A-weighting is applied at the exact mid-band frequencies, as the IEC 61672-1 table lists it.
 * Solutions print at the precision the model deserves.
 """
@@ -20,7 +20,8 @@ import sympy as sp
 import railvib_lib as rv
 from railvib_lib import decay
 from railvib_lib.coursefiles import is_solution, solution_code
-from railvib_lib.exercises import _nb08, expected
+from railvib_lib.exercises import _nb08
+from railvib_lib.exercises.answer_key import expected
 from railvib_lib.lectures import nb08
 from railvib_lib.student import student_notebook
 
@@ -47,7 +48,7 @@ def answers():
     """Strings that would give an exercise's answer away, as the notebooks would print them."""
     floor = expected("08.1")
     ratio = expected("08.2")
-    kp = _nb08._stiffest()
+    kp = _nb08._stiffest(_nb08._IL_TARGET)
     cost = _nb08._noise_cost(kp)
     return {
         "08.1": [f"{floor:.3f}", f"{floor:.4f}", f"{floor:#.3g} dB/m", "72 spans"],
@@ -97,6 +98,23 @@ def test_exercise_08_2_closed_form_by_sympy():
     assert sp.simplify(ratio.subs(a, beta)) == sp.Rational(2, 3)
 
 
+def test_the_whole_rail_ratio_of_the_library_is_exercise_08_2s_closed_form():
+    """Moved from the companion (it read the closed form from the registry): on the four tracks."""
+    a, beta = sp.symbols("a beta", positive=True)
+    closed = sp.lambdify((a, beta), expected("08.2"), "numpy")
+    f = np.geomspace(10.0, 5000.0, 200)
+    for t in nb08.paper_tracks().values():
+        k2 = rv.wavenumbers(t, f)[1]
+        ratio = (rv.track_decay_rate(t, f, positions=nb08.FINE)
+                 / rv.track_decay_rate(t, f, method="wavenumber"))
+        np.testing.assert_allclose(ratio, closed(-k2.real, -k2.imag), rtol=1e-4)
+
+
+def test_the_companion_reads_nothing_from_the_exercises_but_check():
+    source = "\n".join(c.source for c in nbformat.read(COMPANION, as_version=4).cells)
+    assert "railvib_lib.exercises" not in source and "expected(" not in source
+
+
 def test_a_weighting_at_the_exact_mid_band_as_the_iec_table():
     bands = rv.third_octave_bands(250, 2000)
     mid = nb08.exact_centres(bands)
@@ -128,3 +146,23 @@ def test_the_sound_power_assumptions_include_vertical_motion_and_one_or_incohere
     text = " ".join(c.source for c in nb.cells if c.cell_type == "markdown").lower()
     assert re.search(r"vertical\s+motion", text)
     assert re.search(r"one wheel", text) and "incoherent" in text
+
+
+def test_the_shipped_check_module_08_has_no_callable_that_returns_a_passing_answer():
+    """Issue 21: every module-level callable of _nb08, called with no argument, fails every check."""
+    import contextlib
+    import io
+
+    from railvib_lib.exercises import EXERCISES, _nb08, check
+
+    keys = [k for k in EXERCISES if k.startswith("08.")]
+    for name in dir(_nb08):
+        obj = getattr(_nb08, name)
+        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb08.__name__:
+            continue
+        try:
+            value = obj()
+        except TypeError:
+            continue
+        with contextlib.redirect_stdout(io.StringIO()):
+            assert not any(check(k, value) for k in keys), f"_nb08.{name}() passes a check"

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from railvib_lib.coursefiles import SOLUTION_OPEN, check_key, is_answer, is_check, is_solution, solution_code
-from railvib_lib.exercises import EXERCISES
+from railvib_lib.exercises import EXERCISES, answer_key
 
 NOTEBOOKS = sorted((Path(__file__).parent.parent / "notebooks").glob("[0-9][0-9]_*.ipynb"))
 TEACHING = [p for p in NOTEBOOKS if p.name != "00_index.ipynb"]
@@ -125,7 +125,7 @@ def test_no_numeric_answer_is_printed_above_its_question(path):
             ex = EXERCISES[f"{m.group(1)}.{m.group(2)}"]
             if ex.kind != "numeric":
                 continue
-            value = np.ravel(np.asarray(ex.expected(), dtype=complex))
+            value = np.ravel(np.asarray(answer_key.expected(ex.key), dtype=complex))
             if value.size != 1 or value[0].imag or value[0] == 0:
                 continue
             target = abs(value[0].real)

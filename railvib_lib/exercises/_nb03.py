@@ -1,8 +1,9 @@
-"""Exercises of notebook 03 (force transmissibility, Eqs. 12-13 and Figs. 2-3).
+"""Exercises of notebook 03 (force transmissibility, Eqs. 12-13 and Figs. 2-3): the checks.
 
-Every expected value is computed here from the library (or, for the derivation,
-from a free-body diagram typed here), out of the student's view: never from the
-notebook's own cells.
+This module ships to students: it holds no answer. A numeric reference is computed from the
+library when a check runs (inside the exercise's judge); the derivation's reference and every
+model solution are in the lecturer's answer key (``answer_key/nb03.py``). The helpers here all
+take arguments: none returns a passing answer when called without one.
 """
 
 from dataclasses import replace
@@ -20,12 +21,14 @@ def _track(support="booted_sleeper", fastener="rail_pad"):
 
 
 # ----------------------------------------------------------------------------- 03.1
-def _tf_100():
-    return float(rv.force_transmissibility(_track(), 100.0))
+_F31 = 150.0  # Hz
 
 
 def _two_mass_tf(f, eta_p, eta_b, with_rail=True):
-    """|k_p k_b / Delta| written out with numpy (the model answer and two wrong variants)."""
+    """|k_p k_b / Delta| of the booted sleeper with the rail pad, written out with numpy.
+
+    The model answer and its typical wrong variants (no damping, no rail mass, omega = f).
+    """
     t = _track()
     w2 = (2 * np.pi * f) ** 2
     kp, kb = t.pad.stiffness * (1 + 1j * eta_p), t.bearing.stiffness * (1 + 1j * eta_b)
@@ -33,41 +36,56 @@ def _two_mass_tf(f, eta_p, eta_b, with_rail=True):
     return float(abs(kp * kb / (kp * (kb - t.mass * w2) - mr * w2 * (kp + kb - t.mass * w2))))
 
 
-register("03.1", "warm-up", "numeric", "T_F at 100 Hz from the closed form of Eq. (12)",
-         expected=_tf_100,
-         solution=lambda: _two_mass_tf(100.0, 0.25, 0.25),
-         wrong=(lambda: _two_mass_tf(100.0, 0.0, 0.0),                  # damping forgotten
-                lambda: _two_mass_tf(100.0, 0.25, 0.25, with_rail=False),  # rail mass forgotten
-                lambda: _two_mass_tf(100.0 / (2 * np.pi), 0.25, 0.25)),   # Hz used as rad/s
-         rtol=1e-3,
-         hint="use complex stiffnesses k (1 + 0.25 i) for both layers, omega = 2 pi f in rad/s, "
-              "and the rail mass m_r = rho_r A_r")
+register("03.1", "warm-up", "numeric", "T_F at 150 Hz from the closed form of Eq. (12)",
+         reference=lambda: float(rv.force_transmissibility(_track(), _F31)),
+         mistakes=((lambda: _two_mass_tf(_F31, 0.0, 0.0),
+                    "this is the undamped T_F: give both layers the complex stiffness "
+                    "k (1 + 0.25 i)"),
+                   (lambda: _two_mass_tf(_F31, 0.25, 0.0),
+                    "only the pad is damped here: the bearing has the loss factor 0.25 too"),
+                   (lambda: _two_mass_tf(_F31, 0.0, 0.25),
+                    "only the bearing is damped here: the pad has the loss factor 0.25 too"),
+                   (lambda: _two_mass_tf(_F31, 0.25, 0.25, with_rail=False),
+                    "the rail's own mass is missing: m_r = rho_r A_r sits on the pad"),
+                   (lambda: _two_mass_tf(_F31 / (2 * np.pi), 0.25, 0.25),
+                    "this is T_F at omega = 150 rad/s: the frequency is f = 150 Hz, "
+                    "omega = 2 pi f")),
+         rtol=1e-3, unit="",
+         hint="put the track's numbers into the closed form, with complex stiffnesses for both "
+              "layers and omega in rad/s, then take the modulus")
 
 
 # ----------------------------------------------------------------------------- 03.2
-def _local_ratio(f=10.0):
-    """New/old force per metre under the load when E_r is doubled (exactly 2^(-1/4) at any f)."""
-    t = _track()
-    stiffer = replace(t, rail=replace(t.rail, youngs_modulus=2 * t.rail.youngs_modulus))
+def _local_ratio(track, f):
+    """New/old force per metre under the load at ``f`` (Hz) when E_r of ``track`` is doubled."""
+    stiffer = replace(track, rail=replace(track.rail, youngs_modulus=2 * track.rail.youngs_modulus))
     return float(rv.force_transmissibility_density(stiffer, f, 0.0)
-                 / rv.force_transmissibility_density(t, f, 0.0))
+                 / rv.force_transmissibility_density(track, f, 0.0))
 
 
 register("03.2", "core", "numeric", "force per metre under the load when E_r is doubled",
-         expected=_local_ratio,
-         solution=lambda: 2.0 ** -0.25,
-         wrong=(lambda: 1.0,              # the total does not change, the local force does
-                lambda: 2.0 ** 0.25,      # inverted
-                lambda: 2.0 ** -0.5,      # the factor for E_r x 4
-                lambda: 0.5),             # as if it scaled with 1/E
-         rtol=1e-6,
-         hint="the total force stays the same; a stiffer rail spreads it over a longer length "
-              "1/beta, with beta = (k_f(0)/4 E_r I_r)^(1/4); by Eq. (8) both wavenumbers scale "
-              "as (E_r I_r)^(-1/4) at every frequency")
+         reference=lambda: _local_ratio(_track(), 10.0),
+         mistakes=((lambda: 1.0,
+                    "that is the total force, which does not change; the force per metre under "
+                    "the load does, as a stiffer rail spreads the load further"),
+                   (lambda ref: 1.0 / ref,
+                    "inverted: a stiffer rail spreads the load over a longer length, so the force "
+                    "per metre under the load falls"),
+                   (lambda: 2.0 ** -0.5,
+                    "too strong: this is what a square-root law would give; find how the length "
+                    "the load is spread over grows with E_r I_r"),
+                   (lambda: 0.5,
+                    "the force per metre does not scale as 1/E_r: only the length the load is "
+                    "spread over changes, and it grows much more slowly than E_r")),
+         rtol=5e-4, unit="",
+         hint="the total stays the same, so follow the length over which the rail spreads the "
+              "load: how does it scale with E_r I_r in the static beam on a Winkler foundation?",
+         written=True)
 
 
 # ----------------------------------------------------------------------------- 03.3
 def _crossing(track):
+    """The frequency (Hz) above which T_F < 1 on ``track``: T_F = 1 between f_n and 2 f_n."""
     from scipy.optimize import brentq
 
     fn = rv.natural_frequency(track)
@@ -76,57 +94,73 @@ def _crossing(track):
 
 
 register("03.3", "core", "numeric", "where the slab track with the soft fastener starts to isolate",
-         expected=lambda: _crossing(_track("floating_slab", "super_elastic")),
-         solution=lambda: 27.33,
-         wrong=(lambda: np.sqrt(2) * rv.natural_frequency(_track("floating_slab")),  # the rule
-                lambda: rv.natural_frequency(_track("floating_slab")),                # f_n itself
-                lambda: _crossing(_track("booted_sleeper", "super_elastic"))),       # other track
-         unit="Hz", rtol=2e-3,
-         hint="solve T_F(f) = 1 for f between f_n and 2 f_n on the full model "
-              "(rv.force_transmissibility and scipy.optimize.brentq)")
+         reference=lambda: _crossing(_track("floating_slab", "super_elastic")),
+         mistakes=((lambda: np.sqrt(2) * rv.natural_frequency(_track("floating_slab")),
+                    "this is sqrt(2) f_n, the rule of one mass on a spring: the full model's "
+                    "T_F crosses one elsewhere; solve T_F = 1 on it"),
+                   (lambda: rv.natural_frequency(_track("floating_slab")),
+                    "this is f_n itself, where T_F is above one: the track isolates only above "
+                    "a higher frequency"),
+                   (lambda: _crossing(_track("floating_slab", "rail_pad")),
+                    "this is the floating slab with the rail pad: the exercise's track has the "
+                    "super-elastic fastener"),
+                   (lambda: _crossing(_track("booted_sleeper", "super_elastic")),
+                    "this is the booted sleeper's crossing: the exercise's track is the floating "
+                    "slab")),
+         rtol=2e-3, unit="Hz",
+         hint="start at f_n, where T_F > 1, and search upwards on the full model "
+              "(rv.force_transmissibility) for where T_F comes down to one",
+         written=True)
 
 
 # ----------------------------------------------------------------------------- 03.4
-def _rigid_pad_lower():
-    """Free body of the rigid pad: rail and mass layer move together, (m_r + rho_l) on k_b."""
-    from railvib_lib.symbols import k_b, m_r, omega, rho_l
-
-    w = sp.solve(sp.Eq((m_r + rho_l) * omega**2, k_b), omega)
-    return [s for s in w if s.subs({k_b: 2.5e7, m_r: 60, rho_l: 300}).is_positive][0]
-
-
-def _wrong_lower(which):
+def _symbols():
     from railvib_lib.symbols import k_b, m_r, rho_l
 
+    return k_b, m_r, rho_l
+
+
+def _lower_mistake(which):
+    """Typical wrong answers to 03.4 (sympy expressions, all wrong)."""
+    k_b, m_r, rho_l = _symbols()
     return {"f_n": sp.sqrt(k_b / rho_l), "rail": sp.sqrt(k_b / m_r),
-            "difference": sp.sqrt(k_b / (rho_l - m_r))}[which]
-
-
-def _rigid_pad_solution():
-    from railvib_lib.symbols import k_b, m_r, rho_l
-
-    return sp.sqrt(k_b) / sp.sqrt(m_r + rho_l)
+            "difference": sp.sqrt(k_b / (rho_l - m_r)),
+            "reduced": sp.sqrt(k_b * (m_r + rho_l) / (m_r * rho_l))}[which]
 
 
 register("03.4", "core", "derivation", "the lower two-mass frequency with a rigid pad",
-         expected=_rigid_pad_lower,
-         solution=_rigid_pad_solution,
-         wrong=(lambda: _wrong_lower("f_n"), lambda: _wrong_lower("rail"),
-                lambda: _wrong_lower("difference")),
-         hint="with k_p -> oo the rail and the sleeper move as one body on the bearing; "
-              "take omega^2 of c.two_mass.lower, put k_p = 1/epsilon and expand in epsilon")
+         symbols=("k_b", "m_r", "rho_l"),
+         quantity=("omega", "omega_lower", "omega_1"),
+         mistakes=((lambda: _lower_mistake("f_n"),
+                    "that is omega_n = sqrt(k_b/rho_l), the mass layer alone: with a rigid pad the "
+                    "rail cannot move on its own"),
+                   (lambda: _lower_mistake("rail"),
+                    "that is the rail alone on the bearing: with a rigid pad the mass layer moves "
+                    "too"),
+                   (lambda: _lower_mistake("difference"),
+                    "the rail's mass does not subtract from the mass layer's"),
+                   (lambda: _lower_mistake("reduced"),
+                    "that is a reduced mass, for two bodies vibrating against each other; with a "
+                    "rigid pad they do not")),
+         hint="with a rigid pad, ask which masses are forced to move together and which spring "
+              "then carries them; or expand omega^2 of c.two_mass.lower in epsilon = 1/k_p",
+         written=True)
 
 
 # ----------------------------------------------------------------------------- 03.5
 _BAND = np.arange(80.0, 600.0 + 1e-9, 0.1)  # Hz: the paper's 80 Hz to 600 Hz
 _LIMIT = 0.1
-_HEAVIEST = 5000.0  # kg per metre of one rail: heavier slabs are not built
+_LIGHTEST, _HEAVIEST = 100.0, 5000.0  # kg per metre of one rail: heavier slabs are not built
 
 
 def _slab_design(answer):
-    rho = float(answer)  # may raise -> reported as not evaluable
-    if not np.isfinite(rho) or not 100.0 <= rho <= _HEAVIEST:
-        return False, f"rho_l must be a slab mass between 100 and {_HEAVIEST:.0f} kg per metre of rail"
+    try:
+        rho = float(answer)
+    except (TypeError, ValueError, OverflowError):
+        return False, "rho_l is one number, a slab mass in kg per metre of rail"
+    if not np.isfinite(rho) or not _LIGHTEST <= rho <= _HEAVIEST:
+        return False, (f"rho_l must be a slab mass between {_LIGHTEST:.0f} and {_HEAVIEST:.0f} kg "
+                       "per metre of rail (if you gave tonnes, multiply by 1000)")
     track = replace(_track("floating_slab", "super_elastic"), mass=rho)
     tf = rv.force_transmissibility(track, _BAND)
     worst = float(tf.max())
@@ -137,9 +171,6 @@ def _slab_design(answer):
 
 register("03.5", "stretch", "design", "a slab mass for T_F < 0.1 from 80 to 600 Hz",
          property=_slab_design,
-         solution=lambda: 2500.0,
-         wrong=(lambda: 1000.0,     # the paper's slab
-                lambda: 1500.0,     # not heavy enough: the pad-resonance peak is still too high
-                lambda: 20000.0),   # beyond what can be built
-         hint="above 80 Hz the largest T_F is the second peak, at the pad resonance; "
-              "a heavier slab lowers k_b/(k_b - rho_l omega^2) there")
+         hint="find which peak of T_F is the largest above 80 Hz, and how the slab's mass changes "
+              "what the slab passes on there; then try a few masses",
+         written=True)

@@ -1,6 +1,9 @@
-"""Exercises of notebook 04 (wheel/rail interaction, Eqs. 14-17 and Fig. 5).
+"""Exercises of notebook 04 (wheel/rail interaction, Eqs. 14-17 and Fig. 5): the checks.
 
-Every expected value is computed here from the library, out of the student's view.
+This module ships to students: it holds no answer. A numeric reference is computed from the
+library when a check runs (inside the exercise's judge); the derivation's reference and every
+model solution are in the lecturer's answer key (``answer_key/nb04.py``). The helpers here all
+take arguments: none returns a passing answer when called without one.
 """
 
 from dataclasses import replace
@@ -14,110 +17,129 @@ from ._core import register
 
 # ----------------------------------------------------------------------------- 04.1
 _BARE = 700.0  # the paper's wheel (unsprung) mass, kg
+_F41 = 100.0  # Hz
 
 
-def _bare_receptance():
-    return complex(rv.wheel_receptance(rv.Wheel(_BARE), 100.0))
+def _mass_receptance(mass, omega):
+    """alpha^w = -1/(M omega^2) of a free mass, m/N, for the typical slips of 04.1 (omega given)."""
+    return -1.0 / (mass * omega**2)
 
 
 register("04.1", "warm-up", "numeric", "receptance of the bare 700 kg wheel at 100 Hz",
-         expected=_bare_receptance,
-         solution=lambda: -1.0 / (_BARE * (2 * np.pi * 100.0) ** 2),
-         wrong=(lambda: 1.0 / (_BARE * (2 * np.pi * 100.0) ** 2),      # sign off
-                lambda: -1.0 / (_BARE * 100.0 ** 2),                    # Hz used as rad/s
-                lambda: -1.0 / (_BARE * 2 * np.pi * 100.0)),            # omega not squared
+         reference=lambda: float(np.real(rv.wheel_receptance(rv.Wheel(_BARE), _F41))),  # real
+         mistakes=((lambda: _mass_receptance(_BARE, _F41),
+                    "this uses omega = 100 rad/s: at f = 100 Hz the angular frequency is "
+                    "omega = 2 pi f"),
+                   (lambda: -1.0 / (_BARE * 2 * np.pi * _F41),
+                    "omega is not squared: a mass's inertia force grows with the square of the "
+                    "frequency"),
+                   (lambda: complex(rv.wheel_receptance(rv.PAPER_WHEEL, _F41)),
+                    "this is the wheel on its suspension under the bogie (rv.PAPER_WHEEL); the "
+                    "question asks for the bare 700 kg mass")),
          unit="m/N", rtol=1e-3,
-         hint="F pushes the wheel up and X_w = -alpha^w F; a free mass moves against the force "
-              "on it; use omega = 2 pi f in rad/s")
+         hint="write Newton's law for the bare mass in amplitudes, with omega in rad/s, and read "
+              "alpha^w off in the sign convention of Eq. (16), X_w = -alpha^w F")
 
 # ----------------------------------------------------------------------------- 04.2
+_KMH, _F42 = 80.0, 100.0  # km/h, Hz
+
 register("04.2", "warm-up", "numeric", "roughness wavelength that excites 100 Hz at 80 km/h",
-         expected=lambda: (80.0 / 3.6) / 100.0,
-         solution=lambda: 80.0 / 3.6 / 100.0,
-         wrong=(lambda: 80.0 / 100.0,                # km/h not converted to m/s
-                lambda: 100.0 / (80.0 / 3.6),        # f / v instead of v / f
-                lambda: 80.0 / 3.6 / (2 * np.pi * 100.0)),  # omega instead of f
+         reference=lambda: (_KMH / 3.6) / _F42,
+         mistakes=((lambda ref: 3.6 * ref,
+                    "the speed is still in km/h: convert it to m/s first (divide by 3.6)"),
+                   (lambda ref: 1.0 / ref,
+                    "this is in 1/m, the number of wavelengths per metre: the answer is a length"),
+                   (lambda ref: ref / (2 * np.pi),
+                    "this divides by omega = 2 pi f: one wavelength passes per period 1/f, not "
+                    "per radian"),
+                   (lambda ref: 3.6**2 * ref,
+                    "the km/h were converted the wrong way: 1 m/s is 3.6 km/h")),
          unit="m", rtol=1e-3,
-         hint="the wheel passes one wavelength in 1/f seconds: wavelength = v / f, v in m/s")
+         hint="the wheel rolls over one wavelength of roughness per period of the force it "
+              "excites: how far does it travel in one period? Work in m and s")
 
 # ----------------------------------------------------------------------------- 04.3
 
 
-def _wheel_receptance_reference():
-    """alpha^w from the series rule 1/alpha^w = -M_w w^2 + K_s K_B / (K_s + K_B) (not the chain)."""
+def _vehicle_symbols():
     from railvib_lib.derivation import M_B, M_w, c_ps, k_ps
     from railvib_lib.symbols import omega
 
-    ks = k_ps + sp.I * omega * c_ps
-    kb = -M_B * omega**2
-    return 1 / (-M_w * omega**2 + ks * kb / (ks + kb))
+    return M_w, M_B, k_ps, c_ps, omega
 
 
-def _wheel_receptance_chain():
-    from railvib_lib import derivation
+def _bogie_mistake(which):
+    """Typical wrong answers to 04.3 (sympy expressions, all wrong)."""
+    M_w, M_B, k_ps, c_ps, omega = _vehicle_symbols()
+    if which == "wheel":  # the wheel's own receptance, the chain's alpha^w
+        from railvib_lib import derivation
 
-    return derivation.wheel_receptance()
-
-
-def _wrong_fixed_top():
-    from railvib_lib.derivation import M_w, c_ps, k_ps
-    from railvib_lib.symbols import omega
-
-    return 1 / (-M_w * omega**2 + k_ps + sp.I * omega * c_ps)
+        return derivation.wheel_receptance()
+    return {"bare": -1 / (M_w * omega**2), "rigid": -1 / ((M_w + M_B) * omega**2),
+            "held": sp.Integer(0)}[which]
 
 
-def _wrong_bare():
-    from railvib_lib.derivation import M_w
-    from railvib_lib.symbols import omega
-
-    return -1 / (M_w * omega**2)
-
-
-def _wrong_rigid():
-    from railvib_lib.derivation import M_B, M_w
-    from railvib_lib.symbols import omega
-
-    return -1 / ((M_w + M_B) * omega**2)
-
-
-register("04.3", "core", "derivation", "alpha^w of the wheel on its suspension under a free bogie",
-         expected=_wheel_receptance_reference,
-         solution=_wheel_receptance_chain,
-         wrong=(_wrong_fixed_top,                              # the bogie held still
-                _wrong_rigid,                                  # wheel and bogie as one mass
-                lambda: -_wheel_receptance_reference(),        # sign off
-                _wrong_bare),                                  # the bare wheel mass
-         hint="write Newton for the wheel (force f_w downward, like X_w; suspension K_s = k_ps + i omega c_ps to the "
-              "bogie) and for the bogie (only the suspension acts on it), solve the two equations "
-              "for X_w and X_B, and take alpha^w = X_w / f_w")
+register("04.3", "core", "derivation",
+         "how far the free bogie moves, X_B/f_w, under a force on the wheel",
+         symbols=("M_w", "M_B", "k_ps", "c_ps", "omega"),
+         quantity=("alpha^Bw", "alpha_Bw", "alpha_B", "X_B/f_w"),
+         mistakes=((lambda: _bogie_mistake("wheel"),
+                    "this is the wheel's own receptance X_w/f_w: the question asks how far the "
+                    "bogie moves, X_B/f_w"),
+                   (lambda: _bogie_mistake("rigid"),
+                    "this is wheel and bogie as one rigid mass (an infinite damper): the "
+                    "suspension lets the bogie lag behind the wheel"),
+                   (lambda: _bogie_mistake("bare"),
+                    "this is the bare wheel's receptance: it has neither suspension nor bogie"),
+                   (lambda: _bogie_mistake("held"),
+                    "the bogie is free, not held: the suspension pulls it along")),
+         hint="write Newton's law in amplitudes for each body (the suspension acts on both, in "
+              "opposite directions), then solve the pair for the bogie's X_B, not for X_w",
+         written=True)
 
 # ----------------------------------------------------------------------------- 04.4
-_F44 = 100.0  # Hz
+_F44 = 80.0  # Hz
+_R44 = 1e-6  # m, 1 um of roughness
 
 
-def _force_slab_pad():
-    track = rv.paper_track("floating_slab", "rail_pad")
-    return float(abs(rv.interaction_force(track, rv.PAPER_WHEEL, _F44, 1e-6)))
+def _slab_pad():
+    return rv.paper_track("floating_slab", "rail_pad")
 
 
-def _eq17_variant(sign_w=1.0, contact=True, wheel=rv.PAPER_WHEEL):
-    track = rv.paper_track("floating_slab", "rail_pad")
-    aw = complex(rv.wheel_receptance(wheel, _F44))
-    ac = 1.0 / wheel.contact_stiffness if contact else 0.0
-    ar = complex(rv.rail_receptance(track, _F44))
-    return float(abs(1e-6 / (sign_w * aw + ac + ar)))
+def _eq17_variant(wheel, *, sign_w=1.0, contact=True, moduli=False):
+    """|F| of Eq. (17) at 80 Hz, N, for ``wheel`` on the slab track, with one typical slip."""
+    track = _slab_pad()
+    terms = (sign_w * complex(rv.wheel_receptance(wheel, _F44)),
+             1.0 / wheel.contact_stiffness if contact else 0.0,
+             complex(rv.rail_receptance(track, _F44)))
+    total = sum(abs(a) for a in terms) if moduli else sum(terms)
+    return float(abs(_R44 / total))
 
 
-register("04.4", "core", "numeric", "Eq. (17) step by step: |F| at 100 Hz, slab track with the rail pad",
-         expected=_force_slab_pad,
-         solution=lambda: _eq17_variant(),
-         wrong=(lambda: _eq17_variant(sign_w=-1.0),               # X_w = +alpha^w F
-                lambda: _eq17_variant(contact=False),             # no contact spring
-                lambda: _eq17_variant(wheel=rv.Wheel(700.0)),     # reading A, not the paper's wheel
-                lambda: 1e6 * _force_slab_pad()),                 # roughness in um taken as 1 m
+register("04.4", "core", "numeric",
+         "Eq. (17) step by step: |F| at 80 Hz, slab track with the rail pad",
+         reference=lambda: float(abs(rv.interaction_force(_slab_pad(), rv.PAPER_WHEEL, _F44,
+                                                          _R44))),
+         mistakes=((lambda: _eq17_variant(rv.PAPER_WHEEL, sign_w=-1.0),
+                    "the wheel's receptance has the wrong sign: rv.wheel_receptance is already in "
+                    "the convention of Eq. (16), add it as it is"),
+                   (lambda: _eq17_variant(rv.PAPER_WHEEL, contact=False),
+                    "the contact spring is missing: alpha^c = 1/k_H is in series with wheel and "
+                    "rail (rv.contact_receptance)"),
+                   (lambda: _eq17_variant(rv.Wheel(700.0)),
+                    "this is reading A, the bare 700 kg wheel: use rv.PAPER_WHEEL (reading B)"),
+                   (lambda: _eq17_variant(rv.PAPER_WHEEL, moduli=True),
+                    "the moduli of the receptances were added: add them as complex numbers, so "
+                    "that they can cancel"),
+                   (lambda: float(_R44 / abs(complex(rv.rail_receptance(_slab_pad(), _F44)))),
+                    "this is R/|alpha^r|, the track alone: wheel and contact are in series "
+                    "with it"),
+                   (lambda ref: 1e6 * ref,
+                    "this is for a roughness of 1 m: R = 1 um is 1e-6 m")),
          unit="N", rtol=5e-3,
-         hint="F = R / (alpha^w + alpha^c + alpha^r) with R = 1e-6 m, alpha^w of rv.PAPER_WHEEL, "
-              "alpha^c = 1/k_H and alpha^r the rail's point receptance; give |F| in N")
+         hint="take each receptance from the library for this track and this wheel at 80 Hz, "
+              "keep them complex when you add them, and give R in metres",
+         written=True)
 
 # ----------------------------------------------------------------------------- 04.5
 #: the design brief of Exercise 04.5 (the notebook prints the same numbers)
@@ -138,10 +160,13 @@ def _static_deflection(track):
 
 
 def _fastener_design(answer):
-    kp = float(answer)
+    try:
+        kp = float(answer)
+    except (TypeError, ValueError, OverflowError):
+        return False, "k_p is one number, a stiffness per metre of rail in N/m²"
     if not np.isfinite(kp) or not 1e6 <= kp <= 1e9:
         return False, ("k_p is a stiffness per metre of rail in N/m², between 1e6 and 1e9 "
-                       f"(you gave {kp:g})")
+                       f"(you gave {kp:g}; if it was in MN/m², multiply by 10^6)")
     base = rv.paper_track("booted_sleeper", "rail_pad")
     track = replace(base, pad=rv.Layer(kp, DESIGN["loss_factor"]))
     lo, hi = DESIGN["band"]
@@ -151,9 +176,11 @@ def _fastener_design(answer):
     deflection = _static_deflection(track)
     msgs = []
     if peak > DESIGN["max_force"]:
-        msgs.append(f"|F| reaches {peak:.1f} N at {f_peak:.1f} Hz (limit {DESIGN['max_force']:g} N)")
+        msgs.append(f"|F| reaches {peak:.1f} N at {f_peak:.1f} Hz "
+                    f"(limit {DESIGN['max_force']:g} N)")
     if deflection > DESIGN["max_deflection"]:
-        msgs.append(f"the static rail deflection of the undamped track is {deflection * 1e3:.2f} mm "
+        msgs.append(f"the static rail deflection of the undamped track is "
+                    f"{deflection * 1e3:.2f} mm "
                     f"(limit {DESIGN['max_deflection'] * 1e3:g} mm)")
     if msgs:
         return False, "; ".join(msgs)
@@ -164,12 +191,6 @@ def _fastener_design(answer):
 register("04.5", "stretch", "design",
          "a fastener for |F| <= 110 N over 50-180 Hz (1 µm) and a static deflection <= 1.7 mm",
          property=_fastener_design,
-         solution=lambda: 27e6,
-         wrong=(lambda: 100e6,      # the rail pad: the coupled resonance gives 320 N at 113 Hz
-                lambda: 40e6,       # too stiff: 143 N at 81 Hz
-                lambda: 20e6,       # the paper's super-elastic fastener: 92 N, but it sags 1.80 mm
-                lambda: 10e6,       # 105 N, but the rail sinks 2.51 mm under the wheel
-                lambda: 27.0),      # MN/m² typed as N/m²
-         hint="scan k_p between 5 and 60 MN/m² and test the two limits separately: the deflection "
-              "(on the undamped track) grows as the fastener softens, the coupled wheel/track "
-              "resonance grows and moves into the band as it stiffens")
+         hint="test the two requirements separately over a range of k_p, from a few to a few tens "
+              "of MN/m², and see how each one changes as the fastener softens and as it stiffens",
+         written=True)

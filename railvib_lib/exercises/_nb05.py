@@ -1,8 +1,10 @@
-"""Exercises of notebook 05 (the pad-stiffness explorer).
+"""Exercises of notebook 05 (the pad-stiffness explorer): the checks, no answers.
 
-Every expected value and every design property is computed here from the library
-(:mod:`railvib_lib.track`, :mod:`railvib_lib.wheel`), never from the notebook or from
-the explorer's widgets, so a check does not depend on where a slider was left.
+Every reference and every design property is computed here from the library
+(:mod:`railvib_lib.track`, :mod:`railvib_lib.wheel`) when a check runs, never from the notebook or
+from the explorer's widgets, so a check does not depend on where a slider was left. The model
+solutions and the symbolic reference live in the answer key (``answer_key/nb05.py``), which the
+student edition does not ship. Every helper here takes an argument: none returns a passing answer.
 """
 
 from functools import lru_cache
@@ -17,6 +19,7 @@ from ._core import register
 
 _ETA = 0.25                      # the paper's loss factor of both layers
 _SLEEPER, _BOOT = 300.0, 25e6    # the paper's booted sleeper: rho_l (kg/m), k_b (N/m^2)
+_RAIL_PAD = 100e6                # the paper's rail pad, N/m^2
 _WHEEL_LOAD = 100e3              # static wheel load on one rail, N
 
 
@@ -26,9 +29,24 @@ def _booted(kp, mass=_SLEEPER, eta=_ETA):
 
 
 def _pad_peak(track, lo=1.0, hi=600.0, step=0.01):
-    """Frequency of the highest pad-force transmissibility on a fine grid, Hz."""
+    """Frequency of the highest pad-force transmissibility on a fine grid from lo to hi, Hz."""
     f = np.arange(lo, hi + step / 2, step)
     return float(f[np.argmax(rv.pad_force_transmissibility(track, f))])
+
+
+def _upper_pad_peak(track, hi=5000.0):
+    """The pad resonance: the pad-force peak of the upper mode, Hz (None if there is none).
+
+    The highest-frequency interior maximum of |F_pad/F| on a 0.5 Hz grid from 1 Hz to ``hi``
+    (the lower mode's peak, or the edge of a search window, is never taken for it), refined on a
+    0.005 Hz grid around it.
+    """
+    f = np.arange(1.0, hi, 0.5)
+    t = rv.pad_force_transmissibility(track, f)
+    interior = np.flatnonzero((t[1:-1] > t[:-2]) & (t[1:-1] >= t[2:])) + 1
+    if interior.size == 0:
+        return None
+    return _pad_peak(track, f[interior[-1]] - 0.5, f[interior[-1]] + 0.5, 0.005)
 
 
 def _static_deflection(kp):
@@ -51,48 +69,58 @@ def _number(answer, name, unit, lo, hi):
 
 
 # ----------------------------------------------------------------------------- 05.1
-@lru_cache(maxsize=1)
-def _pad_for_150():
-    """k_p (N/m^2) whose pad-force peak on the booted sleeper is at 150 Hz (bisection on the fine peak)."""
+@lru_cache(maxsize=4)
+def _pad_for(target_hz):
+    """k_p (N/m^2) whose pad-force peak on the booted sleeper is at ``target_hz`` (bisection)."""
     lo, hi = 20e6, 100e6
     for _ in range(40):
         mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if _pad_peak(_booted(mid), 100.0, 200.0) < 150.0 else (lo, mid)
+        lo, hi = (mid, hi) if _pad_peak(_booted(mid), 100.0, 200.0) < target_hz else (lo, mid)
     return 0.5 * (lo + hi)
 
 
 register("05.1", "warm-up", "numeric", "the pad that puts the pad-force peak at 150 Hz",
-         expected=_pad_for_150,
-         solution=lambda: 44.1e6,
-         wrong=(lambda: 44.1,                                         # MN/m^2, not N/m^2
-                lambda: rv.CHN60.mass_per_length * (2 * np.pi * 150.0)**2,  # sleeper held still
-                lambda: 100e6 * 150.0 / 224.7),                       # linear, not square-root, scaling
+         reference=lambda: _pad_for(150.0),
+         mistakes=((lambda: rv.CHN60.mass_per_length * (2 * np.pi * 150.0) ** 2,
+                    "this pad puts the single-mass estimate, a sleeper held still, at 150 Hz; the "
+                    "sleeper moves against the rail and lifts the real peak: read the explorer's "
+                    "pad-force peak, not the estimate"),
+                   (lambda: _RAIL_PAD * 150.0 / _pad_peak(_booted(_RAIL_PAD), 200.0, 250.0),
+                    "this scales k_p in proportion to the frequency; the peak moves roughly with "
+                    "the square root of k_p")),
          rtol=0.025, unit="N/m²",   # a peak within 1 % of 150 Hz is within about 2 % in k_p
-         hint="read the pad-force peak in the explorer's readout while you move the pad slider, "
-              "and give k_p in N/m² (the slider is in MN/m²)")
+         hint="move the pad slider until the readout's pad-force peak says 150 Hz (the peak rises "
+              "with k_p), and give k_p in N/m², not in the slider's MN/m²")
 
 
 # ----------------------------------------------------------------------------- 05.2
-def _one_liner():
+def _one_liner(kp, kb, ml, mr):
     """omega^2 of the one-liner: the two masses against each other on the pad, k_b = 0."""
-    return k_p * (1 / m_r + 1 / rho_l)
+    return kp * (1 / mr + 1 / ml)
 
 
 register("05.2", "core", "derivation", "the one-liner's first-order correction in k_b",
-         expected=lambda: _one_liner() + k_b * m_r / (rho_l * (m_r + rho_l)),
-         solution=lambda: (k_p * (m_r + rho_l) ** 2 + k_b * m_r ** 2) / (m_r * rho_l * (m_r + rho_l)),
-         wrong=(lambda: _one_liner(),                                  # no correction at all
-                lambda: _one_liner() + k_b / rho_l,                     # the sleeper's k_b/rho_l added
-                lambda: _one_liner() - k_b * m_r / (rho_l * (m_r + rho_l)),  # a sign off
-                lambda: _one_liner() + k_b / (m_r + rho_l)),            # the bearing under both masses
-         hint="differentiate det(K - omega^2 M) = 0 implicitly, d(omega^2)/dk_b = -(ddet/dk_b)/"
-              "(ddet/domega^2), at k_b = 0 and omega^2 = k_p(1/m_r + 1/rho_l); or take "
-              "sp.series(tm.upper**2, k_b, 0, 2).removeO(). Use k_p, k_b, rho_l, m_r from "
-              "railvib_lib.symbols")
+         symbols=("k_p", "k_b", "rho_l", "m_r"),
+         quantity=("omega_2**2", "omega2", "omega**2", "omega_2^2"),
+         mistakes=((lambda: _one_liner(k_p, k_b, rho_l, m_r),
+                    "this is the one-liner itself, with no correction: the question asks for the "
+                    "term in k_b as well"),
+                   (lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / rho_l,
+                    "this adds the sleeper's own k_b/rho_l, as if the bearing acted on the sleeper "
+                    "alone; in the upper mode the rail moves too, so only part of it counts"),
+                   (lambda: _one_liner(k_p, k_b, rho_l, m_r) - k_b * m_r / (rho_l * (m_r + rho_l)),
+                    "the correction has the wrong sign: a stiffer bearing raises the upper mode"),
+                   (lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / (m_r + rho_l),
+                    "this puts the bearing under both masses moving together, which is the lower "
+                    "mode's picture, not the upper mode's")),
+         hint="differentiate the characteristic equation along its root with respect to k_b, at "
+              "k_b = 0 (or expand the chain's upper root in k_b); at k_b = 0 your answer must be "
+              "the one-liner. Use the symbols of railvib_lib.symbols",
+         written=True)
 
 
 # ----------------------------------------------------------------------------- 05.3
-_PEAK_MAX_3 = 212.0      # Hz
+_PEAK_MAX_3 = 210.0      # Hz
 _MASS_MAX_3 = 1500.0     # kg/m
 
 
@@ -100,21 +128,19 @@ def _sleeper_design(answer):
     mass = _number(answer, "rho_l", "kg/m", 1.0, 1e5)
     if mass > _MASS_MAX_3:
         return False, f"rho_l = {mass:.0f} kg/m is heavier than the {_MASS_MAX_3:.0f} kg/m allowed"
-    peak = _pad_peak(_booted(100e6, mass), 150.0, 300.0)
+    peak = _upper_pad_peak(_booted(_RAIL_PAD, mass))
+    if peak is None:
+        return False, f"no pad resonance found with rho_l = {mass:g} kg/m"
     ok = peak < _PEAK_MAX_3
     return ok, (f"The pad-force peak is at {peak:.1f} Hz (below {_PEAK_MAX_3:.0f} Hz)" if ok else
                 f"the pad-force peak is at {peak:.1f} Hz, not below {_PEAK_MAX_3:.0f} Hz")
 
 
-register("05.3", "stretch", "design", "a sleeper heavy enough to put the rail pad's peak below 212 Hz",
+register("05.3", "stretch", "design", "a sleeper heavy enough to put the rail pad's peak below 210 Hz",
          property=_sleeper_design,
-         solution=lambda: 1000.0,
-         wrong=(lambda: 300.0,           # the paper's sleeper: 224.7 Hz
-                lambda: 1 / ((2 * np.pi * _PEAK_MAX_3)**2 / 100e6 - 1 / rv.CHN60.mass_per_length),
-                # ^ the one-liner's mass (772 kg/m): the real, damped peak is still above 212 Hz
-                lambda: 5000.0),         # low enough, but far too heavy
-         hint="the pad peak follows the two-mass estimate: a heavier mass layer lowers it, towards "
-              "sqrt(k_p/m_r)/2pi; check the real peak in the explorer, not only the one-liner")
+         hint="a heavier mass layer lowers the pad-force peak; an estimate that drops the bearing "
+              "puts it too low, so check the real peak, with the bearing and the damping",
+         written=True)
 
 
 # ----------------------------------------------------------------------------- 05.4
@@ -124,7 +150,7 @@ _DEFLECTION_MAX_4 = 3.5e-3   # m under a 100 kN wheel
 
 def _pad_design(answer):
     kp = _number(answer, "k_p", "N/m²", 1e6, 1e9)
-    reduction = 20 * np.log10(_force_100(100e6) / _force_100(kp))
+    reduction = 20 * np.log10(_force_100(_RAIL_PAD) / _force_100(kp))
     deflection = _static_deflection(kp)
     problems = []
     if reduction < _REDUCTION_MIN_4:
@@ -140,9 +166,6 @@ def _pad_design(answer):
 
 register("05.4", "core", "design", "a pad for 15 dB less wheel/rail force at 100 Hz, deflection <= 3.5 mm",
          property=_pad_design,
-         solution=lambda: 24e6,
-         wrong=(lambda: 20e6,            # the paper's super-elastic fastener: 3.60 mm
-                lambda: 100e6,           # the rail pad: 0 dB
-                lambda: 35e6),           # stiff enough, but too little reduction
          hint="a softer pad lowers the force at 100 Hz but lets the rail sink further under the "
-              "wheel: look for the window between the two limits")
+              "wheel: look for the window between the two limits",
+         written=True)

@@ -1,6 +1,9 @@
-"""Exercises of notebook 06 (discrete sleepers and a Timoshenko rail).
+"""Exercises of notebook 06 (discrete sleepers and a Timoshenko rail): the checks, no answers.
 
-Every expected value is computed here from the library (never from the notebook), lazily.
+Every reference is computed here from the library (never from the notebook), when a check runs.
+The model solutions and the symbolic reference live in the answer key (``answer_key/nb06.py``),
+which the student edition does not ship. Every helper here takes an argument: none returns a
+passing answer.
 """
 
 from dataclasses import replace
@@ -23,44 +26,47 @@ RAIL_LOSS = 0.02  # the notebook's rail loss factor for the discrete model
 
 
 # ---------------------------------------------------------------- 06.1 Timoshenko cut-off
-def _cut_off():
-    """f_c = sqrt(kappa G A / (rho I)) / 2 pi: where the constant term of the quadratic in k^2 vanishes."""
-    r = rv.CHN60
-    gak = r.shear_coefficient * r.shear_modulus * r.area
-    return float(np.sqrt(gak / (r.density * r.second_moment)) / (2 * np.pi))
+def _cut_off(rail, shear=None):
+    """f_c = sqrt(shear / (rho I)) / 2 pi, Hz, with ``shear`` = kappa G A (the default)."""
+    gak = rail.shear_coefficient * rail.shear_modulus * rail.area if shear is None else shear
+    return float(np.sqrt(gak / (rail.density * rail.second_moment)) / (2 * np.pi))
 
 
 register("06.1", "warm-up", "numeric", "the cut-on frequency of the Timoshenko rail's second wave",
-         expected=_cut_off,
-         solution=lambda: 5009.8,
-         wrong=(lambda: 2 * np.pi * _cut_off(),                     # omega_c, not f_c
-                lambda: _cut_off() / np.sqrt(rv.CHN60.shear_coefficient),   # kappa forgotten
-                lambda: _cut_off() * np.sqrt(rv.CHN60.youngs_modulus    # E instead of kappa G
-                                             / (rv.CHN60.shear_coefficient * rv.CHN60.shear_modulus))),
+         reference=lambda: _cut_off(rv.CHN60),
+         mistakes=((lambda: _cut_off(rv.CHN60, rv.CHN60.shear_modulus * rv.CHN60.area),
+                    "the shear coefficient kappa is missing: the shear stiffness of the section is "
+                    "kappa G A_r, not G A_r"),
+                   (lambda: _cut_off(rv.CHN60, rv.CHN60.youngs_modulus * rv.CHN60.area),
+                    "this uses Young's modulus E_r where the shear stiffness kappa G of the section "
+                    "belongs")),
          unit="Hz", rtol=1e-3,   # 1e-3: "about 5000 Hz", read off Figure 1, is not accepted
-         hint="the second wave cuts on where one root s = k^2 passes through zero, i.e. where the "
-              "constant term of the quadratic vanishes; answer in Hz, f = omega / 2 pi")
+         hint="the second wave cuts on where one root s = k^2 passes through zero: look at the term "
+              "of the dispersion relation without k, and answer in Hz")
 
 
 # ---------------------------------------------------------------- 06.2 shear-only pinned-pinned
-def _shear_only_pp():
-    """omega^2 of the mode sin(pi z / L) without rotary inertia (chi = 0), from the dispersion relation."""
-    k2 = -(sp.pi / L) ** 2
-    ei, gak = E_r * I_r, kappa * G * A_r
-    return sp.simplify(ei * gak * k2 ** 2 / (rho_r * A_r * (gak - ei * k2)))
+def _euler_pp(spacing):
+    """omega^2 of the Euler rail's pinned-pinned mode sin(pi z / spacing), symbolic."""
+    return E_r * I_r * (sp.pi / spacing) ** 4 / (rho_r * A_r)
 
 
 register("06.2", "core", "derivation",
          "the pinned-pinned frequency of a rail that shears (no rotary inertia)",
-         expected=_shear_only_pp,
-         solution=lambda: (E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r)
-                           / (1 + E_r * I_r * (sp.pi / L) ** 2 / (kappa * G * A_r))),
-         wrong=(lambda: E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r),                     # Euler
-                lambda: (E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r)
-                         / (1 - E_r * I_r * (sp.pi / L) ** 2 / (kappa * G * A_r))),        # sign
-                lambda: E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r + rho_r * I_r * (sp.pi / L) ** 2)),
-         hint="put chi = 0 and k = i pi / L (k^2 = -(pi/L)^2) in the dispersion relation and solve "
-              "for omega^2; use the notebook's symbols E_r, I_r, rho_r, A_r, G, kappa and L_sym")
+         symbols=("E_r", "I_r", "rho_r", "A_r", "G", "kappa", "L"),
+         quantity=("omega**2", "omega^2", "omega_pp**2", "omega2"),
+         mistakes=((lambda: _euler_pp(L),
+                    "this is the Euler rail's pinned-pinned omega^2: with chi = 0 the shear term "
+                    "kappa G A_r is still there"),
+                   (lambda: _euler_pp(L) / (1 - E_r * I_r * (sp.pi / L) ** 2 / (kappa * G * A_r)),
+                    "the shear correction has the wrong sign: shear makes the span softer, so it "
+                    "lowers the frequency"),
+                   (lambda: E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r + rho_r * I_r * (sp.pi / L) ** 2),
+                    "this is the rotary inertia's correction (the Rayleigh beam), not the shear's: "
+                    "put chi = 0 and keep G finite")),
+         hint="with chi = 0 the relation is linear in omega^2: substitute the mode's k and solve; "
+              "use the notebook's symbols E_r, I_r, rho_r, A_r, G, kappa and L_sym",
+         written=True)
 
 
 # ---------------------------------------------------------------- 06.3 a sleeper spacing (design)
@@ -69,6 +75,8 @@ RANGE = (0.4, 0.8)  # m, sensible sleeper spacings
 
 
 def _spacing_design(answer):
+    if isinstance(answer, sp.Basic) and not answer.is_number:
+        return False, "expected a spacing in m, a number"
     spacing = float(answer)
     lo, hi = RANGE
     if not lo <= spacing <= hi:
@@ -85,12 +93,10 @@ def _spacing_design(answer):
 
 register("06.3", "core", "design", "the widest sleeper spacing that keeps the pinned-pinned peak above 1 kHz",
          property=_spacing_design,
-         solution=lambda: 0.63,
-         wrong=(lambda: 0.72,    # designed with an Euler rail: 1.0 kHz for Euler, far below for Timoshenko
-                lambda: 0.60,    # above 1 kHz, but 1 cm more would still do
-                lambda: 0.30),   # not a sensible spacing
-         hint="use rv.pinned_pinned_frequency(rv.CHN60, spacing, beam='timoshenko') and a root finder "
-              "(scipy.optimize.brentq); an Euler rail overestimates f_pp")
+         hint="f_pp falls as the spacing grows: find where the Timoshenko rail's f_pp "
+              "(rv.pinned_pinned_frequency with beam='timoshenko') crosses 1 kHz, e.g. with a root "
+              "finder; an Euler rail overestimates f_pp",
+         written=True)
 
 
 # ---------------------------------------------------------------- 06.4 the split with a soft fastener
@@ -123,21 +129,25 @@ def _split(pad_per_metre, beam):
 
 
 register("06.4", "stretch", "numeric", "the pinned-pinned split with the super-elastic fastener",
-         expected=lambda: _split(20e6, "timoshenko"),
-         solution=lambda: 4.12,
-         wrong=(lambda: _split(100e6, "timoshenko"),   # the rail pad's split
-                lambda: _split(20e6, "euler"),         # an Euler rail
-                lambda: -_split(20e6, "timoshenko")),  # above a sleeper over mid-span
+         reference=lambda: _split(20e6, "timoshenko"),
+         mistakes=((lambda ref: -ref,
+                    "this is above a sleeper over mid-span: the split is the mid-span receptance "
+                    "over the one above a sleeper"),
+                   (lambda: _split(100e6, "timoshenko"),
+                    "this is the rail pad's split: put the super-elastic fastener's 20 MN/m² "
+                    "(times L per support) on the track"),
+                   (lambda: _split(20e6, "euler"),
+                    "this is the split of an Euler rail: the exercise asks for the Timoshenko rail")),
          unit="dB", rtol=0.0, atol=0.05,          # dB: an absolute tolerance
-         hint="the notebook's split function with a pad of 20e6 * L N/m per support and the Timoshenko rail; "
-              "mid-span over above a sleeper, in dB")
+         hint="the lecture's split function on the discrete track with the soft fastener per "
+              "support and the Timoshenko rail; mid-span over above a sleeper, in dB",
+         written=True)
 
 
 # ---------------------------------------------------------------- 06.5 sleeper passing
-def _lower_two_mass():
-    """Lower undamped natural frequency (Hz) of the booted sleeper's two-mass system, per metre:
-    the rail m_r on the pad k_p over the sleeper rho_l on the boot k_b (numpy eigenvalues)."""
-    track = rv.paper_track("booted_sleeper")
+def _lower_two_mass(track):
+    """Lower undamped natural frequency (Hz) of a track's two-mass system, per metre:
+    the rail m_r on the pad k_p over the mass layer rho_l on the bearing k_b (numpy eigenvalues)."""
     kp, kb = track.pad.stiffness, track.bearing.stiffness
     stiffness = np.array([[kp, -kp], [-kp, kp + kb]])
     mass = np.diag([track.rail.mass_per_length, track.mass])
@@ -145,19 +155,25 @@ def _lower_two_mass():
     return float(np.sqrt(w2.min()) / (2 * np.pi))
 
 
-def _coincidence_speed():
-    return _lower_two_mass() * SPACING * 3.6
+def _speed(f_hz, spacing):
+    """The train speed (km/h) at which sleepers every ``spacing`` m pass at ``f_hz``."""
+    return f_hz * spacing * 3.6
 
 
 register("06.5", "warm-up", "numeric",
          "the speed at which sleeper passing excites the booted-sleeper resonance",
-         expected=_coincidence_speed,
-         solution=lambda: 41.741 * 0.6 * 3.6,
-         wrong=(lambda: float(rv.natural_frequency(rv.paper_track("booted_sleeper"))) * SPACING * 3.6,
-                # the paper's estimate sqrt(k_b / rho_l) / 2 pi instead of the resonance
-                lambda: _coincidence_speed() / 3.6,            # m/s
-                lambda: _coincidence_speed() * 2 * np.pi,      # omega instead of f
-                lambda: 3.6 * 41.741 / 0.6),                   # f / L
+         reference=lambda: _speed(_lower_two_mass(rv.paper_track("booted_sleeper")), SPACING),
+         mistakes=((lambda: _speed(float(rv.natural_frequency(rv.paper_track("booted_sleeper"))),
+                                   SPACING),
+                    "this uses the paper's estimate sqrt(k_b/rho_l)/2pi, not the resonance: take "
+                    "the lower two-mass frequency"),
+                   (lambda ref: ref * 2 * np.pi,
+                    "this uses the angular frequency omega in rad/s; the sleeper-passing frequency "
+                    "v/L is in Hz"),
+                   (lambda ref: ref / SPACING ** 2,
+                    "this divides the frequency by the spacing; the sleeper-passing frequency is "
+                    "v/L, so the speed is the frequency times L")),
          unit="km/h", rtol=5e-3,
-         hint="use the lower two-mass frequency f (the T_F peak), not sqrt(k_b / rho_l) / 2 pi; "
-              "the sleeper-passing frequency is v / L, so v = f L in m/s, and 1 m/s = 3.6 km/h")
+         hint="match the lecture's sleeper-passing frequency to the lower two-mass frequency (not "
+              "the paper's estimate), and mind the units of the speed",
+         written=True)

@@ -1,7 +1,9 @@
-"""Exercises of notebook 07 (insertion loss in one-third-octave bands, ISO 3095 roughness).
+"""Exercises of notebook 07 (insertion loss in one-third-octave bands, ISO 3095 roughness): the checks.
 
-The expected values come from the library (:mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`),
-never from the notebook's own cells. Everything is computed lazily, inside the lambdas.
+This module ships with the student edition: it holds no answer. A numeric reference is computed
+from the library (:mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`) when a check runs, inside
+the lambda given to :func:`register`; the helpers here all take the exercise's data as arguments.
+The model solutions are in :mod:`railvib_lib.exercises.answer_key.nb07` (the lecturer's copy only).
 """
 
 import numpy as np
@@ -17,78 +19,100 @@ def _kmh(v):
 
 # ---------------------------------------------------------------- 07.1: f = v / lambda
 def _band_wavelengths(speed_kmh, centre):
+    """[shortest, longest] roughness wavelength (m) exciting the band ``centre`` at ``speed_kmh``."""
     _, lower, upper = rv.third_octave_bands(centre, centre)
     v = _kmh(speed_kmh)
     return [float(v / upper[0]), float(v / lower[0])]
 
 
 register("07.1", "warm-up", "numeric", "the roughness wavelengths that excite the 40 Hz band at 120 km/h",
-         expected=lambda: _band_wavelengths(120.0, 40.0),
-         solution=lambda: [120 / 3.6 / (40 * 10 ** 0.05), 120 / 3.6 / (40 * 10 ** -0.05)],
-         wrong=(lambda: [120 / (40 * 10 ** 0.05), 120 / (40 * 10 ** -0.05)],   # km/h not converted
-                lambda: _band_wavelengths(120.0, 40.0)[::-1],                   # longest first
-                lambda: 120 / 3.6 / 40,                                         # the centre only
-                lambda: _band_wavelengths(80.0, 40.0)),                         # the wrong speed
+         reference=lambda: _band_wavelengths(120.0, 40.0),
+         mistakes=((lambda ref: 3.6 * np.asarray(ref), "the speed is still in km/h: lambda = v/f needs "
+                    "v in m/s"),
+                   (lambda: _band_wavelengths(120.0, 31.5), "these are the wavelengths of the 31.5 Hz "
+                    "band: use the 40 Hz band's own edges"),
+                   (lambda: _band_wavelengths(120.0, 50.0), "these are the wavelengths of the 50 Hz "
+                    "band: use the 40 Hz band's own edges"),
+                   (lambda: [_kmh(120.0) / 40.0] * 2, "both numbers are the centre frequency's "
+                    "wavelength: the band runs from its lower to its upper edge")),
          unit="m", rtol=1e-2,
-         hint="lambda = v / f with v in m/s (divide km/h by 3.6); the upper band edge gives the "
-              "shortest wavelength")
+         hint="work in m/s, and take the band's two edge frequencies, not its centre; the higher "
+              "edge frequency belongs to the shorter wavelength",
+         written=True)
 
 
 # ---------------------------------------------------------------- 07.2: interpolate the ISO 3095 table
-def _iso_level_100kmh_250hz():
-    return float(rv.roughness_band_levels(rv.third_octave_bands(250, 250), _kmh(100.0))[0])
+def _iso_level(speed_kmh, centre):
+    """ISO 3095 limit level (dB re 1 um) the library reads for the band ``centre`` at ``speed_kmh``."""
+    return float(rv.roughness_band_levels(rv.third_octave_bands(centre, centre), _kmh(speed_kmh))[0])
 
 
-def _linear_in_wavelength():
+def _linear_in_wavelength(speed_kmh, centre):
+    """The same level interpolated linearly in lambda, not in log10(lambda)."""
     lam, level = rv.ISO3095_ROUGHNESS_LIMIT
     order = np.argsort(lam)
-    return float(np.interp(_kmh(100.0) / 250.0, lam[order], level[order]))
+    return float(np.interp(_kmh(speed_kmh) / centre, lam[order], level[order]))
 
 
 register("07.2", "core", "numeric", "ISO 3095 limit level in the 250 Hz band at 100 km/h",
-         expected=_iso_level_100kmh_250hz,
-         solution=lambda: 4.9 + 2.1 * np.log10((100 / 3.6 / 250) / 0.10) / np.log10(0.125 / 0.10),
-         wrong=(_linear_in_wavelength,               # interpolated linearly in lambda, not log(lambda)
-                lambda: 4.9,                         # the nearest table entry (10 cm)
-                lambda: 7.0),                        # the other neighbour (12.5 cm)
-         unit="dB re 1 um", rtol=0.0, atol=0.03,
-         hint="lambda = v / f_c with the nominal centre f_c = 250 Hz lies between the 12.5 cm and the "
-              "10 cm entries; interpolate the level linearly in log10(lambda)")
+         reference=lambda: _iso_level(100.0, 250.0),
+         mistakes=((lambda: _linear_in_wavelength(100.0, 250.0),
+                    "this is interpolated linearly in lambda: the table is read linearly in log10(lambda)"),
+                   (lambda: 4.9, "this is the 10 cm entry itself: interpolate between the two entries "
+                    "around lambda"),
+                   (lambda: 7.0, "this is the 12.5 cm entry itself: interpolate between the two entries "
+                    "around lambda"),
+                   (lambda: _iso_level(100.0 * 3.6, 250.0), "the speed was multiplied by 3.6: divide "
+                    "km/h by 3.6 for m/s")),
+         unit="dB re 1 um", rtol=5e-4, atol=0.03,      # a level: judged to 0.03 dB
+         hint="find the wavelength the band's nominal centre sees at this speed, the two table entries "
+              "on either side of it, and interpolate on a logarithmic wavelength axis",
+         written=True)
 
 
 # ---------------------------------------------------------------- 07.3: a band force level by quadrature
-def _band_level_slab_se_80hz():
-    track = rv.paper_track("floating_slab", "super_elastic")
-    return float(rv.band_force_levels(track, rv.PAPER_WHEEL, rv.third_octave_bands(80, 80), _kmh(80.0))[0])
+def _band_level(support, fastener, centre, speed_kmh):
+    """Band force level into the structure, dB re 1 N, from the library (``rv.band_force_levels``)."""
+    track = rv.paper_track(support, fastener)
+    return float(rv.band_force_levels(track, rv.PAPER_WHEEL, rv.third_octave_bands(centre, centre),
+                                      _kmh(speed_kmh))[0])
 
 
-def _centre_only():
-    track = rv.paper_track("floating_slab", "super_elastic")
-    bands = rv.third_octave_bands(80, 80)
-    rough = rv.roughness_band_levels(bands, _kmh(80.0))[0]
-    h = abs(complex(rv.transfer_function(track, rv.PAPER_WHEEL, np.array([80.0]))[0]))
+def _centre_only(support, fastener, centre, speed_kmh):
+    """The mistake: |F_b/R|^2 at the centre frequency only."""
+    track = rv.paper_track(support, fastener)
+    rough = rv.roughness_band_levels(rv.third_octave_bands(centre, centre), _kmh(speed_kmh))[0]
+    h = abs(complex(rv.transfer_function(track, rv.PAPER_WHEEL, np.array([float(centre)]))[0]))
     return float(rough + 20 * np.log10(h * 1e-6))
 
 
-def _mean_of_modulus():
-    track = rv.paper_track("floating_slab", "super_elastic")
-    centres, lower, upper = rv.third_octave_bands(80, 80)
-    rough = rv.roughness_band_levels((centres, lower, upper), _kmh(80.0))[0]
-    f = np.linspace(lower[0], upper[0], 4001)
+def _mean_of_modulus(support, fastener, centre, speed_kmh):
+    """The mistake: the band mean of |F_b/R|, squared, instead of the band mean of |F_b/R|^2."""
+    track = rv.paper_track(support, fastener)
+    bands = rv.third_octave_bands(centre, centre)
+    rough = rv.roughness_band_levels(bands, _kmh(speed_kmh))[0]
+    f = np.linspace(bands[1][0], bands[2][0], 4001)
     h = np.abs(rv.transfer_function(track, rv.PAPER_WHEEL, f))
-    return float(rough + 20 * np.log10(np.trapezoid(h, f) / (upper[0] - lower[0]) * 1e-6))
+    return float(rough + 20 * np.log10(np.trapezoid(h, f) / (f[-1] - f[0]) * 1e-6))
 
+
+_SLAB_SE_80 = ("floating_slab", "super_elastic", 80.0, 80.0)
 
 register("07.3", "core", "numeric",
          "band force level into the structure, floating slab + super-elastic, 80 Hz band, 80 km/h",
-         expected=_band_level_slab_se_80hz,
-         solution=lambda: 26.2,
-         wrong=(_centre_only,                        # |H|^2 at the centre frequency only
-                _mean_of_modulus,                    # the band mean of |H|, squared, not of |H|^2
-                lambda: _band_level_slab_se_80hz() + 120.0),  # dB re 1 N/m instead of 1 N/um
-         unit="dB re 1 N", rtol=0.0, atol=0.05,
-         hint="L_F = L_R + 10 log10(<|F_b/R|^2>_band x 1e-12): the band MEAN of |H|^2 (integrate over "
-              "the exact band edges and divide by the band width), with H in N/m turned into N/um")
+         reference=lambda: _band_level(*_SLAB_SE_80),
+         mistakes=((lambda: _centre_only(*_SLAB_SE_80),
+                    "this is |F_b/R|^2 at the centre frequency only: average it over the whole band"),
+                   (lambda: _mean_of_modulus(*_SLAB_SE_80),
+                    "this squares the band mean of |F_b/R|: energies add, so average |F_b/R|^2 itself"),
+                   (lambda ref: ref + 120.0, "this is 120 dB too high: H from rv.transfer_function is in "
+                    "N/m, the roughness in um, so |F_b/R|^2 needs the factor 1e-12"),
+                   (lambda ref: ref - 120.0, "this is 120 dB too low: the factor 1e-12 turns (N/m)^2 into "
+                    "(N/um)^2, it is applied once")),
+         unit="dB re 1 N", rtol=5e-4, atol=0.04,       # a level: judged to about 0.05 dB
+         hint="average the squared modulus over the band, between its exact edges on a fine grid, "
+              "divide by the band's width, and mind the change of unit from metres to micrometres",
+         written=True)
 
 
 # ---------------------------------------------------------------- 07.4: design a fastener, deflection limit
@@ -109,7 +133,7 @@ def _pad_design(answer):
     if not np.isfinite(kp) or kp <= 0:
         return False, "k_p must be a positive stiffness in N/m² (per metre of rail)"
     if kp < 1e4:
-        return False, f"k_p = {kp:.3g} N/m² is far too soft: give it in N/m² (e.g. 20e6 for 20 MN/m²)"
+        return False, f"k_p = {kp:.3g} N/m² is far too soft: give it in N/m² (e.g. 50e6 for 50 MN/m²)"
     if kp > 1e10:
         return False, f"k_p = {kp:.3g} N/m² is far stiffer than any fastener; give it in N/m²"
     ref = rv.paper_track("booted_sleeper", "rail_pad")
@@ -133,15 +157,9 @@ def _pad_design(answer):
 register("07.4", "stretch", "design",
          "a fastener for >= 9 dB insertion loss from 100 Hz to 1 kHz within notebook 05's 3.5 mm deflection",
          property=_pad_design,
-         solution=lambda: 22.5e6,
-         wrong=(lambda: 20e6,                        # the super-elastic fastener: 10.3 dB but 3.60 mm
-                lambda: 9e6,                         # 19.7 dB, but 5.3 mm
-                lambda: 30e6,                        # 3.1 mm, but only 7.3 dB at 100 Hz
-                lambda: 100e6,                       # the rail pad itself: 0 dB
-                lambda: 22.5),                       # in MN/m², not N/m²
-         hint="a softer fastener isolates more but sinks further: scan k_p, keep those with at least 9 dB "
-              "in every band from 100 Hz to 1 kHz (rv.insertion_loss) and at most 3.5 mm static deflection "
-              "of the undamped track under 100 kN (100e3 * rv.rail_receptance(track, 0.0).real)")
+         hint="a softer fastener isolates more but sinks further: scan k_p and keep the values that pass "
+              "both tests",
+         written=True)
 
 
 # ---------------------------------------------------------------- 07.5: the bogie and the low peak
@@ -153,20 +171,29 @@ def _low_peak(track, wheel):
     return float(f[i])
 
 
-def _heavy_bogie_peak():
+def _bogie_times(factor, rigid=False):
+    """The booted sleeper + rail pad's low peak with ``factor`` times the paper's bogie mass, Hz.
+
+    ``rigid``: the wheel and that bogie as one rigid mass (no suspension between them).
+    """
     w = rv.PAPER_WHEEL
-    heavy = rv.Wheel(w.mass, 2 * w.bogie_mass, w.suspension_stiffness, w.suspension_damping,
-                     w.contact_stiffness)
-    return _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), heavy)
+    wheel = (rv.Wheel(w.mass + factor * w.bogie_mass) if rigid else
+             rv.Wheel(w.mass, factor * w.bogie_mass, w.suspension_stiffness, w.suspension_damping,
+                      w.contact_stiffness))
+    return _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), wheel)
 
 
 register("07.5", "core", "numeric",
          "low-frequency peak of the wheel/rail force with twice the bogie mass (booted sleeper, rail pad)",
-         expected=_heavy_bogie_peak,
-         solution=lambda: 22.3,
-         wrong=(lambda: _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), rv.PAPER_WHEEL),  # 24.4
-                lambda: _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), rv.Wheel(700.0)),  # bare
-                lambda: _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), rv.Wheel(2300.0))),  # rigid
+         reference=lambda: _bogie_times(2.0),
+         mistakes=((lambda: _bogie_times(1.0), "this is the peak with the paper's own bogie: double "
+                    "bogie_mass"),
+                    (lambda: _bogie_times(2.0, rigid=True), "this is the rigid mass of wheel plus doubled "
+                     "bogie (the comparison): keep the suspension and its damper"),
+                    (lambda: _bogie_times(0.0, rigid=True), "this is the bare wheel: the bogie is missing"),
+                    (lambda: _bogie_times(1.0, rigid=True), "this is the paper's wheel and bogie as one "
+                     "rigid mass: keep the suspension, double only the bogie")),
          unit="Hz", rtol=1e-2,
-         hint="keep the wheel, the primary suspension and its damper, double only bogie_mass, and find "
-              "the first maximum of |F/R| above 10 Hz (quantity='interaction')")
+         hint="change only the bogie's mass of the paper's wheel, keep its suspension and damper, and "
+              "look for the first maximum of the wheel/rail force above 10 Hz",
+         written=True)

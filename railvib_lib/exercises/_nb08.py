@@ -1,8 +1,10 @@
-"""Exercises of notebook 08 (track decay rate, EN 15461, and the rail's noise).
+"""Exercises of notebook 08 (track decay rate, EN 15461, and the rail's noise): the checks.
 
-Every expected value is computed here from the library (:mod:`railvib_lib.decay`,
-:mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`), never from the notebook's cells, and
-lazily (inside the lambdas), so that importing the course stays fast.
+This module ships with the student edition: it holds no answer. A numeric reference is computed
+from the library (:mod:`railvib_lib.decay`, :mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`)
+when a check runs, inside the lambda given to :func:`register`; the helpers take the exercise's
+data as arguments. The symbolic reference of 08.2 and the model solutions are in
+:mod:`railvib_lib.exercises.answer_key.nb08` (the lecturer's copy only).
 """
 
 import math
@@ -46,64 +48,78 @@ def _en_weights(p):
     return w
 
 
-def _floor(spacing=SPACING):
-    """The smallest TDR the 29-position sum can return, dB/m: every |X_n| = |X_0|."""
-    return float(DB_E / (_en_weights(rv.EN15461_POSITIONS).sum() * spacing))
+def _floor(spacing, weights=None, db=DB_E):
+    """DB / (sum of the weights x spacing), dB/m: every |X_n| = |X_0| (``weights`` default EN's)."""
+    if weights is None:
+        weights = _en_weights(rv.EN15461_POSITIONS)
+    return float(db / (np.sum(weights) * spacing))
 
+
+_POSITIONS = np.asarray(rv.EN15461_POSITIONS, dtype=float)
 
 register("08.1", "warm-up", "numeric", "the smallest TDR the EN 15461 sum can return (L = 0.6 m)",
-         expected=_floor,
-         solution=lambda: 4.343 / (72 * 0.6),
-         wrong=(lambda: 4.343 / (66 * 0.6),          # the last position, not the sum of the weights
-                lambda: 8.686 / (72 * 0.6),          # 20 log10 e instead of 10 log10 e
-                lambda: 4.343 / 72,                  # per span, not per metre
-                lambda: 4.343 / (29 * 0.6)),         # the number of positions
+         reference=lambda: _floor(SPACING),
+         mistakes=((lambda: _floor(SPACING, [_POSITIONS[-1]]),
+                    "this divides by the farthest position (66 spans, DR_min): the sum holds the "
+                    "weights, whose total is not 66 spans"),
+                   (lambda: _floor(SPACING, db=2 * DB_E),
+                    "this uses 20 log10(e): the EN formula's ratios are of |X|^2, so 10 log10(e)"),
+                   (lambda: _floor(1.0), "this is per span, not per metre: the spans are 0.6 m long"),
+                   (lambda: _floor(SPACING, [len(_POSITIONS)]),
+                    "this counts the positions: the sum weights each by its Delta x_n")),
          unit="dB/m", rtol=5e-3,
-         hint="with no decay every ratio |X_n|^2/|X_0|^2 is 1, so the sum is the sum of the weights "
-              "Delta x_n (in spans; times L = 0.6 m for metres); the last weight is x_N - x_(N-1), not half")
+         hint="with no decay every ratio in the sum is one, so only the weights are left: add them "
+              "up with the standard's rule for the first and the last, then turn spans into metres",
+         written=True)
 
 
 # ---------------------------------------------------------------- 08.2: the near-field factor
-def _ratio():
-    """TDR_EN (continuum) / TDR_wave for X = C1 (e^{k1 z} + i e^{k2 z}), k2 = -a - i beta, k1 = -beta + i a."""
-    return 2 * beta * (a + beta) / (a**2 + 4 * a * beta + beta**2)
-
-
 register("08.2", "core", "derivation", "the EN continuum TDR over the wave's own decay rate, exactly",
-         expected=_ratio,
-         solution=lambda: 2 / (1 + a / beta + 2 * a / (a + beta)),
-         wrong=(lambda: 2 / (1 + 3 * a / beta),                       # the approximation for a << beta
-                lambda: sp.Integer(2),                                # the near field alone
-                lambda: (a**2 + 4 * a * beta + beta**2) / (2 * beta * (a + beta)),   # upside down
-                lambda: beta * (a + beta) / (a**2 + 4 * a * beta + beta**2)),        # |X(0)|^2 = |C1|^2
-         hint="|X|^2 = X conj(X) has four terms; integrate each from 0 to oo (sp.integrate(..., "
-              "conds='none')), |X(0)|^2 = |1 + i|^2 |C1|^2 = 2 |C1|^2, TDR_EN = 10 log10(e) |X(0)|^2 / "
-              "integral and TDR_wave = 20 log10(e) a. If the check says the answer has symbols it should not "
-              "have, your a and beta were made without positive=True: use the notebook's a and beta "
-              "(sp.symbols('a beta', positive=True)), and note that 2/(1 + 3a/beta) is only the "
-              "a << beta limit")
+         symbols=("a", "beta"),
+         quantity=("ratio", "Delta_EN/Delta_w", "r"),
+         mistakes=((lambda: 2 / (1 + 3 * a / beta),
+                    "that is the first-order form for a << beta the exercise quotes: give the exact ratio"),
+                   (lambda: sp.Integer(2), "that is the limit a << beta only: give the exact ratio"),
+                   (lambda: 2 * beta / (a + beta), "that is the example in the answer cell, not a "
+                    "derivation")),
+         hint="write |X|^2 as X times its conjugate, integrate its four terms one by one from 0 to "
+              "infinity (sympy's conds='none' helps), and use the notebook's positive symbols a and beta",
+         written=True)
 
 
 # ---------------------------------------------------------------- 08.3: a rail loss factor that restores the decay
+def _band_tdr(support, fastener, eta, centre):
+    return float(rv.band_decay_rate(_paper(support, fastener, eta),
+                                    rv.third_octave_bands(centre, centre))[0])
+
+
 @lru_cache(maxsize=None)
-def _restoring_loss_factor():
-    band = rv.third_octave_bands(1000, 1000)
-    target = float(rv.band_decay_rate(_paper("booted_sleeper", "rail_pad"), band)[0])
-    return float(brentq(lambda eta: rv.band_decay_rate(_paper("booted_sleeper", "super_elastic", eta),
-                                                       band)[0] - target, 0.021, 0.2, xtol=1e-7))
+def _restoring_loss_factor(centre, support="booted_sleeper"):
+    """The eta_r that gives ``support`` + super-elastic the rail pad's TDR in the band ``centre``."""
+    target = _band_tdr(support, "rail_pad", RAIL_LOSS, centre)
+    return float(brentq(lambda eta: _band_tdr(support, "super_elastic", eta, centre) - target,
+                        0.021, 0.2, xtol=1e-7))
+
+
+def _in_proportion(centre):
+    """The naive guess: 0.02 times the ratio of the two tracks' band TDRs."""
+    return RAIL_LOSS * (_band_tdr("booted_sleeper", "rail_pad", RAIL_LOSS, centre)
+                        / _band_tdr("booted_sleeper", "super_elastic", RAIL_LOSS, centre))
 
 
 register("08.3", "core", "numeric",
          "the rail loss factor that gives the super-elastic booted-sleeper track the rail pad's 1 kHz TDR",
-         expected=_restoring_loss_factor,
-         solution=lambda: 0.02891,
-         wrong=(lambda: 0.02,                                 # nothing changed
-                lambda: 0.04,                                 # just doubled
-                lambda: 0.02 * 0.5983 / 0.4651),              # assumed proportional to eta_r
+         reference=lambda: _restoring_loss_factor(1000.0),
+         mistakes=((lambda: RAIL_LOSS, "that is the rail's loss factor as it is: find the one that "
+                    "restores the rail pad's TDR"),
+                   (lambda: 2 * RAIL_LOSS, "doubling eta_r is a guess: solve for the eta_r that gives the "
+                    "target TDR"),
+                   (lambda: _in_proportion(1000.0), "this assumes the TDR is proportional to eta_r: it "
+                    "is not, part of the decay comes from the pads")),
          unit="", rtol=0.02,
-         hint="solve rv.band_decay_rate(track(eta_r), third_octave_bands(1000, 1000)) = the rail-pad "
-              "track's value (eta_r = 0.02) for eta_r with scipy.optimize.brentq between 0.021 and 0.2; "
-              "the TDR is not proportional to eta_r")
+         hint="treat the 1 kHz band TDR of the super-elastic track as a function of eta_r and let a "
+              "root finder match it to the rail-pad track's value",
+         written=True)
 
 
 # ---------------------------------------------------------------- 08.4: the stiffest pad with 10 dB at 80 Hz, and its noise
@@ -122,9 +138,9 @@ def _il_80(kp):
 
 
 @lru_cache(maxsize=None)
-def _stiffest():
-    """The k_p (N/m²) where the 80 Hz band's insertion loss falls to 10 dB (it falls as k_p rises)."""
-    return float(brentq(lambda kp: _il_80(kp) - _IL_TARGET, 20e6, 60e6, xtol=1.0))
+def _stiffest(target):
+    """The k_p (N/m²) where the 80 Hz band's insertion loss falls to ``target`` dB (it falls as k_p rises)."""
+    return float(brentq(lambda kp: _il_80(kp) - target, 20e6, 60e6, xtol=1.0))
 
 
 def _rail_power_total(track, bands=None, speed=SPEED, points=16):
@@ -156,13 +172,13 @@ def _design(answer):
     if not (np.isfinite(kp) and np.isfinite(cost)):
         return False, "both numbers must be finite"
     if kp < 1e5:
-        return False, f"k_p = {kp:.3g} N/m² is far too soft: give it in N/m² (e.g. 20e6 for 20 MN/m²)"
+        return False, f"k_p = {kp:.3g} N/m² is far too soft: give it in N/m² (e.g. 50e6 for 50 MN/m²)"
     if kp > 1e10:
         return False, f"k_p = {kp:.3g} N/m² is far stiffer than any fastener; give it in N/m²"
     il = _il_80(kp)
     if il < _IL_TARGET - 1e-6:   # (a student's brentq root may land a hair below 10 dB)
         return False, f"with k_p = {kp / 1e6:.4g} MN/m² the 80 Hz band has only {il:.2f} dB of insertion loss"
-    limit = _stiffest()
+    limit = _stiffest(_IL_TARGET)
     if kp < (1 - _TOLERANCE) * limit:
         return False, (f"k_p = {kp / 1e6:.4g} MN/m² gives {il:.2f} dB at 80 Hz, but a stiffer pad would too: "
                        "it is not the stiffest (within 5 %)")
@@ -177,12 +193,6 @@ def _design(answer):
 register("08.4", "stretch", "design",
          "the stiffest slab fastener with >= 10 dB insertion loss at 80 Hz, and its rail-noise cost",
          property=_design,
-         solution=lambda: [0.99 * _stiffest(), _noise_cost(0.99 * _stiffest())],
-         wrong=(lambda: [20e6, _noise_cost(20e6)],                         # the super-elastic: not the stiffest
-                lambda: [45e6, _noise_cost(45e6)],                         # too stiff: < 10 dB at 80 Hz
-                lambda: [0.99 * _stiffest(), _noise_cost(0.99 * _stiffest()) + 0.5],   # right pad, wrong cost
-                lambda: [_stiffest() / 1e6, 1.0]),                         # MN/m², not N/m²
-         hint="the insertion loss in the 80 Hz band falls as k_p rises: find where it crosses 10 dB "
-              "(scipy.optimize.brentq between 20e6 and 60e6 N/m²), then compute the rail-noise change "
-              "of that pad against the slab with the rail pad exactly as in the notebook (ISO 3095 limit "
-              "at 80 km/h, bands 250-2000 Hz)")
+         hint="the insertion loss in the 80 Hz band falls as k_p rises: find where it crosses 10 dB, "
+              "then compare that pad's rail noise with the rail pad's as in §7",
+         written=True)
