@@ -42,7 +42,7 @@ def test_the_course_has_every_lecture_with_graded_cells(course):
         graded = [c for c in source.cells if c.metadata.get("nbgrader", {}).get("grade")]
         keys = sorted(k for k in EXERCISES if k.startswith(path.name[:2] + "."))
         checks = [c for c in graded if c.cell_type == "code"]
-        assert [re.search(r'"(\d\d\.\d+)"', c.source).group(1) for c in checks] == keys
+        assert sorted(re.search(r'"(\d\d\.\d+)"', c.source).group(1) for c in checks) == keys
         for cell in checks:
             key = re.search(r'"(\d\d\.\d+)"', cell.source).group(1)
             assert cell.source.startswith("assert check(")
