@@ -119,7 +119,8 @@ def _lecturer() -> bool:
 
 
 def register(key, level, kind, title, *, reference=None, property=None, symbols=(), quantity=(),
-             mistakes=(), rtol=1e-3, atol=0.0, unit="", hint="", written=False, precision=False):
+             aliases=None, mistakes=(), rtol=1e-3, atol=0.0, unit="", hint="", written=False,
+             precision=False):
     """Add an exercise to the course's registry (used by the ``_nbNN`` modules).
 
     Parameters
@@ -131,6 +132,9 @@ def register(key, level, kind, title, *, reference=None, property=None, symbols=
         ``property(answer) -> (ok, message)``; the message never states a passing value.
     symbols, quantity : tuple of str, symbolic and derivation only
         The names the answer may use, and the left side(s) an ``Eq`` answer may have.
+    aliases : dict, symbolic and derivation only
+        Other names a student may write for a symbol, ``{"L_sym": "L"}`` (a notebook's variable
+        name for the symbol ``L``).
     mistakes : sequence of (callable, str)
         Typical wrong answers and the message that names each: ``wrong()`` or ``wrong(reference)``
         (numeric), ``wrong()`` a sympy expression (symbolic).
@@ -150,7 +154,7 @@ def register(key, level, kind, title, *, reference=None, property=None, symbols=
     elif kind == "design":
         judge = _design_judge(property)
     else:
-        judge = _symbolic_judge(key, symbols, quantity, mistakes)
+        judge = _symbolic_judge(key, symbols, quantity, mistakes, aliases)
     ex = Exercise(key, level, kind, title, judge, symbols, quantity, rtol, atol, unit, hint,
                   bool(written), bool(precision))
     EXERCISES[key] = ex
@@ -218,7 +222,11 @@ def _unit_mistakes(unit):
         found += [(1e3, "this is in mm; the answer is in m"), (1e2, "this is in cm; the answer is in m")]
     if u == "km/h":
         found += [(1 / 3.6, "this is in m/s; the answer is in km/h (multiply by 3.6)")]
-    found += [(-1.0, "the sign is wrong: check the sign convention (downward positive, e^{i omega t})")]
+    if u in ("m/N", "m", "N"):  # a displacement, a force or a receptance: the convention decides
+        found += [(-1.0, "the sign is wrong: check the sign convention (downward positive, "
+                         "e^{i omega t})")]
+    else:
+        found += [(-1.0, "the sign is wrong: this quantity is positive")]
     return found
 
 
@@ -325,19 +333,20 @@ def _reference_values(key, symbols):
     return _SAMPLED[key]
 
 
-def _parse(text, symbols):
+def _parse(text, symbols, aliases=None):
     from sympy.parsing.sympy_parser import convert_xor, parse_expr, standard_transformations
 
     names = {s: sp.Symbol(s) for s in symbols}
     names.update({normalised(s): sp.Symbol(s) for s in symbols})
+    names.update({alias: sp.Symbol(name) for alias, name in (aliases or {}).items()})
     return parse_expr(text, local_dict=names, transformations=standard_transformations + (convert_xor,))
 
 
-def _as_expression(answer, symbols, quantity):
+def _as_expression(answer, symbols, quantity, aliases=None):
     """(expression, "") or (None, what is wrong) for a symbolic answer."""
     if isinstance(answer, str):
         try:
-            answer = _parse(answer, symbols)
+            answer = _parse(answer, symbols, aliases)
         except Exception:  # noqa: BLE001 - any text sympy cannot read gets a verdict
             return None, "sympy cannot read this text as a formula"
     if isinstance(answer, sp.Equality):
@@ -357,17 +366,25 @@ def _as_expression(answer, symbols, quantity):
     return expr, ""
 
 
-def _symbolic_judge(key, symbols, quantity, mistakes):
+def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None):
     allowed = {normalised(s) for s in symbols}
+    renames = {normalised(a): sp.Symbol(n) for a, n in (aliases or {}).items()}
 
     def same(got, values):
         return all(math.isfinite(g.real) and math.isfinite(g.imag)
                    and abs(g - v) <= 1e-8 * abs(v) + 1e-300 for g, v in zip(got, values))
 
     def judge(answer):
-        expr, problem = _as_expression(answer, symbols, quantity)
+        expr, problem = _as_expression(answer, symbols, quantity, aliases)
         if expr is None:
             return False, problem
+        expr = expr.xreplace({s: renames[normalised(s.name)] for s in expr.free_symbols
+                              if normalised(s.name) in renames})
+        if any(normalised(s.name) not in allowed for s in expr.free_symbols):
+            try:  # an unsimplified right answer, X_B/f_w with f_w still in it, cancels
+                expr = sp.cancel(sp.together(expr))
+            except Exception:  # noqa: BLE001 - then the symbols are reported as they are
+                pass
         extra = sorted({s.name for s in expr.free_symbols if normalised(s.name) not in allowed})
         if extra:
             return False, ("it contains symbols this answer does not use: " + ", ".join(extra)

@@ -53,7 +53,7 @@ def _euler_pp(spacing):
 
 register("06.2", "core", "derivation",
          "the pinned-pinned frequency of a rail that shears (no rotary inertia)",
-         symbols=("E_r", "I_r", "rho_r", "A_r", "G", "kappa", "L"),
+         symbols=("E_r", "I_r", "rho_r", "A_r", "G", "kappa", "L"), aliases={"L_sym": "L"},
          quantity=("omega**2", "omega^2", "omega_pp**2", "omega2"),
          mistakes=((lambda: _euler_pp(L),
                     "this is the Euler rail's pinned-pinned omega^2: with chi = 0 the shear term "
