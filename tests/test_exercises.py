@@ -143,9 +143,10 @@ def test_every_input_gets_a_verdict_not_a_traceback(key, capsys):
         assert "Traceback" not in out
 
 
-@pytest.mark.parametrize("key", ["02.1", "02.3", "04.2"])
+@pytest.mark.parametrize("key", ["02.2", "02.3", "04.2"])
 def test_a_hint_gives_a_direction_not_the_formula(key, capsys):
-    """Issue 21: these hints used to print the answer's formula after any wrong attempt."""
+    """Issue 21: these hints used to print the answer's formula after any wrong attempt (02.2, the static
+    zero, was 02.1 then)."""
     ok, out = verdict(capsys, key, 12345.0)
     hint = out.split("not yet:", 1)[1]
     assert not re.search(r"3\s*\*?\s*(pi|π)|beta|/\s*\(?4|E_r I_r X|v\s*/\s*f|speed\s*/", hint), hint

@@ -194,3 +194,22 @@ def test_solutions_print_no_false_precision():
                           if "solution" in c.get("metadata", {}).get("tags", []))
     assert ":.2f} Hz" not in solutions and ":.3f} MN/m²" not in solutions
     assert "kf_at_zero:.1e" not in solutions
+
+
+def test_issue21_round2_no_helper_returns_an_answer_and_01_5_names_the_larger_flexibility():
+    """No named helper of the shipped module returns 01.4's edges; 01.5's model answer is right."""
+    from pathlib import Path
+
+    from railvib_lib.exercises import _nb01, check
+
+    for name in ("_edges_from_library", "edges_by_hand", "_pole_from_library"):
+        assert not hasattr(_nb01, name), name
+    source = Path(_nb01.__file__).read_text()
+    assert "01.2's answer" not in source and "a must-fail answer kept in the answer key" in source
+    solution = next("".join(c["source"]) for c in _cells()
+                    if "solution" in c.get("metadata", {}).get("tags", [])
+                    and "answer_5 =" in "".join(c["source"]))
+    assert "smaller term wins" not in solution and "larger flexibility" in solution
+    from railvib_lib.symbols import k_b, k_p
+    conjugate = 1 / (1 / (k_p * (1 - sp.I * _nb01.eta)) - 1 / (sp.I * _nb01.eta * k_b))
+    assert not check("01.5", conjugate)

@@ -161,14 +161,37 @@ def test_a7_every_solution_shows_what_it_prints_and_that_is_what_it_prints():
         assert shown.group(1).strip() == printed.strip(), (number, shown.group(1), printed)
 
 
-def test_a7_exercise_02_1_sits_in_sect_4_after_eqs_9_10():
+def test_a7_exercises_02_1_to_02_3_sit_in_sect_4_in_order_the_static_one_after_eqs_9_10():
+    """Issue 21, round 2: the statements read in order (02.1 the derivation, 02.2 the static zero)."""
     text = [("".join(c["source"])) for c in cells()]
     at = {k: next(i for i, s in enumerate(text) if s.startswith(f"**Exercise 02.{k} "))
           for k in (1, 2, 3)}
     sect4 = next(i for i, s in enumerate(text) if s.startswith("## 4."))
     sect5 = next(i for i, s in enumerate(text) if s.startswith("## 5."))
     eq10 = next(i for i, s in enumerate(text) if "derivation.eq10(c.eq9, c.eq6)" in s)
-    assert sect4 < eq10 < at[1] < sect5 and at[2] < at[1] < at[3]
+    assert sect4 < at[1] < eq10 < at[2] < at[3] < sect5
+    assert 'check("02.1", answer_1)' in text[at[1] + 2]
+    assert 'check("02.2", answer_2)' in text[at[2] + 2]
+    assert "booted-sleeper track with the rail pad" in text[at[2]]
+    assert "that undamped" not in text[at[2]]
+
+
+def test_issue21_round2_no_helper_returns_an_answer_and_the_hints_give_no_formula(capsys):
+    """The shipped module has no named helper that, given the exercise's data, returns its answer."""
+    from railvib_lib.exercises import _nb02, check, exercise
+
+    for name in ("_static_first_zero", "_static_moment_knm", "_wavelength", "_sign_changes"):
+        assert not hasattr(_nb02, name), name
+    assert not exercise("02.1").judge.mistakes   # each was a trivial transform of the answer
+    check("02.2", 12345.0)
+    hint = capsys.readouterr().out.split("not yet:", 1)[1]
+    assert not re.search(r"3\s*\*?\s*(pi|π)|beta|/\s*\(?4", hint), hint
+
+
+def test_issue21_round2_02_4_asks_what_the_lecture_does_not_state():
+    text = [("".join(c["source"])) for c in cells()]
+    statement = next(s for s in text if s.startswith("**Exercise 02.4 "))
+    assert "Which one propagates" not in statement and "free rail" in statement
 
 
 def test_c1_the_answer_to_02_5_is_printed_nowhere_in_the_student_edition():
@@ -190,7 +213,7 @@ def test_c1_the_answer_to_02_5_is_printed_nowhere_in_the_student_edition():
         assert all(abs(x - value) > 0.005 * value for x in numbers), value
 
 
-def test_issue21_the_point_receptance_and_02_1s_zero_are_not_shown_to_students():
+def test_issue21_the_point_receptance_and_02_2s_zero_are_not_shown_to_students():
     from railvib_lib.coursefiles import for_students
 
     shown = [c for c in cells() if for_students(c)]
@@ -199,7 +222,7 @@ def test_issue21_the_point_receptance_and_02_1s_zero_are_not_shown_to_students()
     assert "\\frac{X_{r}{\\left(0 \\right)}}{F}" not in latex
     assert "k_1k_2(k_1+k_2)" not in "".join("".join(c["source"]) for c in shown)
     text = "".join("".join(o.get("text", "")) for c in shown for o in c.get("outputs", []))
-    assert "2.54" not in text                     # 02.1's answer, 2.54 m
+    assert "2.54" not in text                     # 02.2's answer, 2.54 m
 
 
 def test_b1_b2_the_fig_3_comparison_is_between_different_bands_and_the_numbers_hold():

@@ -199,3 +199,55 @@ def test_the_lower_mode_is_not_explained_above_exercise_03_4():
     statement = next(i for i, c in enumerate(cells) if "**Exercise 03.4" in "".join(c["source"]))
     above = "\n".join("".join(c["source"]) for c in cells[:statement] if c["cell_type"] == "markdown")
     assert "move together on the bearing" not in above
+
+
+# --------------------------------------------------------------------------- issue 21, round 2
+
+def _module_helpers(module):
+    import inspect
+
+    return {name: obj for name, obj in vars(module).items()
+            if inspect.isfunction(obj) and obj.__module__ == module.__name__}
+
+
+def test_no_helper_returns_an_answer_of_notebook_03_from_its_own_data():
+    """lectures.nb03._crossing(track) and _nb03._two_mass_tf(150, .25, .25) returned 03.3's and
+    03.1's answers; _nb03._local_ratio(track, 10) 03.2's."""
+    from railvib_lib.exercises import _nb03
+
+    assert not {"_crossing", "_two_mass_tf", "_local_ratio"} & set(_module_helpers(_nb03))
+    assert "_crossing" not in _module_helpers(nb03)
+    for slip in _nb03._SLIPS31:
+        assert not rv.exercises._core.exercise("03.1").judge(_nb03._slipped_tf(slip))[0], slip
+
+
+@pytest.mark.parametrize("answer, named", [
+    ("k_b/(m_r + rho_l)", "omega^2"), ("sqrt(k_b/(m_r + rho_l))/(2*pi)", "in Hz"),
+    ("-sqrt(k_b/(m_r + rho_l))", "negative root")])
+def test_03_4_names_the_omega_squared_and_the_hz_slips(answer, named):
+    from railvib_lib.exercises._core import exercise
+
+    ok, message = exercise("03.4").judge(answer)
+    assert not ok and named in message
+
+
+def test_the_03_3_written_answer_is_not_stated_in_the_shipped_prose():
+    """§3's "Two causes: the rail's mass rides on the mass layer and lowers the crossing" was 03.3's
+    written answer; the companion's "move as one body on the bearing" was 03.4's."""
+    lecture = "\n".join(_shipped_texts(LECTURE))
+    assert "rides on" not in lecture and "lowers the crossing" not in lecture
+    assert "as one body" not in "\n".join(_shipped_texts(COMPANION))
+
+
+@pytest.mark.parametrize("path", [LECTURE, COMPANION], ids=lambda p: p.name)
+def test_no_shipped_code_cell_computes_the_03_3_crossing(path):
+    """The §3 table's loop used to leave 03.3's crossing in ``x`` (unprinted); the companion's
+    ``crossing`` dict held it."""
+    for cell in json.loads(path.read_text())["cells"]:
+        tags = cell.get("metadata", {}).get("tags", [])
+        if cell["cell_type"] != "code" or "lecturer" in tags:
+            continue
+        src = "".join(cell["source"])
+        if "brentq" in src and "force_transmissibility(" in src and "1e11" not in src \
+                and "rail_mass" not in src:
+            assert "super_elastic" in src, src[:200]   # it excludes the slab with the soft fastener

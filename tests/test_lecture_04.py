@@ -109,3 +109,44 @@ def test_every_written_exercise_has_its_prompt_and_a_model_answer():
                                                    if k.startswith("04.") and EXERCISES[k].written]
     answers = [written_answer(c) for c in cells if is_solution(c)]
     assert [bool(a) for a in answers] == [False, False, True, True, True]
+
+
+# --------------------------------------------------------------------------- issue 21, round 2
+
+def test_no_helper_of_04_returns_the_04_4_or_04_1_answer():
+    """_nb04._eq17_variant(rv.PAPER_WHEEL) returned 04.4's 278 N; _mass_receptance(700, 2 pi 100)
+    04.1's."""
+    from railvib_lib.exercises import _core, _nb04
+
+    assert not hasattr(_nb04, "_eq17_variant") and not hasattr(_nb04, "_mass_receptance")
+    for slip in ("sign", "no contact", "moduli"):
+        ok, message = _core.exercise("04.4").judge(_nb04._slipped_eq17(slip))
+        assert not ok and message, slip
+
+
+def test_04_3_names_a_wrong_sign():
+    from railvib_lib.exercises import _core
+    from railvib_lib.exercises.answer_key import expected
+
+    ok, message = _core.exercise("04.3").judge(-expected("04.3"))
+    assert not ok and "sign" in message
+
+
+@pytest.mark.parametrize("kp", [23e6, "just below the window", 31e6, 100e6])
+def test_04_5_a_failed_design_never_prints_a_passing_number(kp):
+    """23 MN/m² was rejected with "1.70 mm (limit 1.7 mm)", which reads as a pass."""
+    from railvib_lib.exercises import _core
+
+    judge = _core.exercise("04.5").judge
+    if isinstance(kp, str):  # bisect the softest passing k_p, then step just below it
+        lo, hi = 20e6, 27e6
+        for _ in range(40):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (lo, mid) if judge(mid)[0] else (mid, hi)
+        kp = lo
+    ok, message = judge(kp)
+    assert not ok
+    found = re.findall(r"(just over |)([\d.]+) (?:mm|N)[^(]*\(limit ([\d.]+)", message)
+    assert found, message
+    for over, value, limit in found:
+        assert over or float(value) > float(limit), message

@@ -207,3 +207,78 @@ def test_the_shipped_check_module_07_has_no_callable_that_returns_a_passing_answ
             continue
         with contextlib.redirect_stdout(io.StringIO()):
             assert not any(check(k, value) for k in keys), f"_nb07.{name}() passes a check"
+
+
+# ---------------------------------------------------------------- issue 21, round 2 (the cold read)
+def _tags(c):
+    return c.get("metadata", {}).get("tags", [])
+
+
+def test_no_helper_of_07_called_with_an_exercises_own_data_returns_its_answer():
+    """Rule 1: nothing named in _nb07 computes an answer, with the statements' data as arguments."""
+    import contextlib
+    import io
+    import itertools
+
+    from railvib_lib.exercises import EXERCISES, _nb07, check
+
+    w = rv.PAPER_WHEEL
+    heavy = rv.Wheel(w.mass, 2 * w.bogie_mass, w.suspension_stiffness, w.suspension_damping,
+                     w.contact_stiffness)
+    data = [120.0, 40.0, 100.0, 250.0, 80.0, 2.0, 1.0, 9.0, 3.5e-3, "floating_slab",
+            "super_elastic", "booted_sleeper", "rail_pad", heavy, w]
+    arg_sets = [()] + [(x,) for x in data] + list(itertools.permutations(data[:6], 2)) + [
+        ("floating_slab", "super_elastic", 80.0, 80.0), (120.0, 40.0, 2.0)]
+    keys = [k for k in EXERCISES if k.startswith("07.")]
+    for name in dir(_nb07):
+        obj = getattr(_nb07, name)
+        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb07.__name__:
+            continue
+        for args in arg_sets:
+            try:
+                with contextlib.redirect_stdout(io.StringIO()):
+                    value = obj(*args)
+            except Exception:
+                continue
+            if value is None or isinstance(value, (bool, str, tuple, dict)) or callable(value):
+                continue
+            with contextlib.redirect_stdout(io.StringIO()):
+                assert not any(check(k, value) for k in keys), f"_nb07.{name}{args} passes a check"
+
+
+def test_07_4_never_prints_a_failing_deflection_or_loss_as_if_it_passed():
+    from scipy.optimize import brentq
+
+    from railvib_lib.exercises import EXERCISES, _nb07
+
+    kp_limit = brentq(lambda kp: _nb07._static_deflection(kp) - 3.5e-3, 1e6, 1e9, xtol=1e-3)
+    ok, message = EXERCISES["07.4"].judge(kp_limit * (1 - 1e-4))      # sinks a hair over 3.5 mm
+    assert not ok
+    sunk = float(re.search(r"sinks ([\d.]+) mm", message).group(1))
+    assert sunk > 3.5, message
+    assert "more than 3.5 mm" not in message
+    for value, limit, above in ((3.5004, 3.5, True), (8.996, 9.0, False), (3.6, 3.5, True)):
+        printed = float(_nb07._past(value, limit, above))
+        assert (printed > limit) == above
+
+
+def test_the_design_conflict_of_07_4_is_in_the_lecturers_cells_only():
+    """Rules 4 and 5: the cells that compute the softest fastener within the limit (it passes 07.4)
+    and that show that no fastener meets both (07.4's written part) are tagged lecturer."""
+    for path in (LECTURE, COMPANION):
+        for s, c in cells(path):
+            if any(x in s for x in ("kp_at_limit", "no fastener meets both", "at best 10.5 dB",
+                                    "fails the limit")):
+                assert "lecturer" in _tags(c), f"{path.name}: {s[:80]!r}"
+    headings = [s for s, c in cells(LECTURE) if c["cell_type"] == "markdown" and s.startswith("## 5.")]
+    assert len(headings) == 1
+    assert not any("lecturer" in _tags(c) for s, c in cells(LECTURE) if s.startswith("## 5."))
+
+
+def test_07_1s_written_answer_is_not_printed_for_120_km_h():
+    """Rule 5: the line "120 km/h ... first covered band 100 Hz" answered 07.1's written part."""
+    for s, c in cells(LECTURE):
+        for out in c.get("outputs", []):
+            text = "".join(out.get("text", ""))
+            assert not re.search(r"120 km/h: the 40 cm end", text)
+            assert "first covered band 100 Hz" not in text

@@ -22,6 +22,7 @@ from railvib_lib import decay
 from railvib_lib.coursefiles import is_solution, solution_code
 from railvib_lib.exercises import _nb08
 from railvib_lib.exercises.answer_key import expected
+from railvib_lib.exercises.answer_key import nb08 as key08
 from railvib_lib.lectures import nb08
 from railvib_lib.student import student_notebook
 
@@ -48,8 +49,8 @@ def answers():
     """Strings that would give an exercise's answer away, as the notebooks would print them."""
     floor = expected("08.1")
     ratio = expected("08.2")
-    kp = _nb08._stiffest(_nb08._IL_TARGET)
-    cost = _nb08._noise_cost(kp)
+    kp = key08._stiffest()
+    cost = key08._noise_cost(kp)
     return {
         "08.1": [f"{floor:.3f}", f"{floor:.4f}", f"{floor:#.3g} dB/m", "72 spans"],
         "08.2": [sp.latex(ratio), str(ratio), "4a\\beta", "4 a \\beta", "beta: 0.667", "= 2/3", "is 2/3"],
@@ -166,3 +167,61 @@ def test_the_shipped_check_module_08_has_no_callable_that_returns_a_passing_answ
             continue
         with contextlib.redirect_stdout(io.StringIO()):
             assert not any(check(k, value) for k in keys), f"_nb08.{name}() passes a check"
+
+
+# ---------------------------------------------------------------- issue 21, round 2 (the cold read)
+def _tags(c):
+    return c.get("metadata", {}).get("tags", [])
+
+
+def test_no_helper_of_08_called_with_an_exercises_own_data_returns_its_answer():
+    """Rule 1: nothing named in _nb08 computes an answer, with the statements' data as arguments."""
+    import contextlib
+    import io
+    import itertools
+
+    from railvib_lib.exercises import EXERCISES, check
+
+    data = [0.6, 1000.0, 10.0, 80.0, 0.02, "booted_sleeper", "floating_slab", "super_elastic",
+            "rail_pad", _nb08.RAIL_LOSS, _nb08._IL_TARGET]
+    arg_sets = [()] + [(x,) for x in data] + list(itertools.permutations(data[:5], 2)) + [
+        ("booted_sleeper", "super_elastic", 0.02, 1000.0)]
+    keys = [k for k in EXERCISES if k.startswith("08.") and EXERCISES[k].kind == "numeric"]
+    for name in dir(_nb08):
+        obj = getattr(_nb08, name)
+        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb08.__name__:
+            continue
+        if name in ("_design", "_rail_power_total", "_slab", "_paper", "_rail", "_il_80"):
+            continue        # the property itself, and builders of another quantity (slow to call)
+        for args in arg_sets:
+            try:
+                with contextlib.redirect_stdout(io.StringIO()):
+                    value = obj(*args)
+            except Exception:
+                continue
+            if value is None or isinstance(value, (bool, str, tuple, dict)) or callable(value):
+                continue
+            with contextlib.redirect_stdout(io.StringIO()):
+                assert not any(check(k, value) for k in keys), f"_nb08.{name}{args} passes a check"
+    assert not hasattr(_nb08, "_stiffest") and not hasattr(_nb08, "_noise_cost")
+
+
+def test_the_companion_computes_08_4_only_in_a_lecturers_cell_and_cites_no_test_file():
+    nb = nbformat.read(COMPANION, as_version=4)
+    for c in nb.cells:
+        if "lecturer" in _tags(c):
+            continue
+        assert "tests/" not in c.source, c.source[:120]
+        assert "cost_of" not in c.source and "kp_limit" not in c.source, c.source[:120]
+    assert any("kp_limit = brentq" in c.source for c in nb.cells if "lecturer" in _tags(c))
+
+
+def test_the_floor_is_not_reached_by_a_rail_that_does_not_decay():
+    """The undamped rail reads about twice 08.1's floor (its near field doubles |X(0)|^2)."""
+    text = " ".join(s for s in (c.source for c in nbformat.read(LECTURE, as_version=4).cells))
+    assert "Only a rail that does not decay reaches" not in text
+    assert "barely decays" not in text
+    undamped = rv.Track(rv.CHN60, rv.Layer(20e6, 1e-9), 300.0, rv.Layer(25e6, 1e-9))
+    ratio = rv.track_decay_rate(undamped, 1000.0) / expected("08.1")
+    assert 1.9 < ratio < 2.1
+    assert "about twice the floor" in text

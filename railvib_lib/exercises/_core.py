@@ -119,8 +119,8 @@ def _lecturer() -> bool:
 
 
 def register(key, level, kind, title, *, reference=None, property=None, symbols=(), quantity=(),
-             aliases=None, mistakes=(), rtol=1e-3, atol=0.0, unit="", hint="", written=False,
-             precision=False):
+             aliases=None, mistakes=(), slips=(), rtol=1e-3, atol=0.0, unit="", hint="",
+             written=False, precision=False):
     """Add an exercise to the course's registry (used by the ``_nbNN`` modules).
 
     Parameters
@@ -138,6 +138,11 @@ def register(key, level, kind, title, *, reference=None, property=None, symbols=
     mistakes : sequence of (callable, str)
         Typical wrong answers and the message that names each: ``wrong()`` or ``wrong(reference)``
         (numeric), ``wrong()`` a sympy expression (symbolic).
+    slips : sequence of (callable, str), symbolic and derivation only
+        Slips that a transform of the student's own expression undoes: when ``transform(answer)``
+        passes, the check says the message ("this is omega^2: the question asks for omega"). A
+        slip that is a trivial transform of the answer (its sign, its square) is named this way
+        without shipping the wrong expression, from which the answer would follow.
     """
     if key in EXERCISES:
         raise ValueError(f"exercise {key} is registered twice.")
@@ -154,7 +159,7 @@ def register(key, level, kind, title, *, reference=None, property=None, symbols=
     elif kind == "design":
         judge = _design_judge(property)
     else:
-        judge = _symbolic_judge(key, symbols, quantity, mistakes, aliases)
+        judge = _symbolic_judge(key, symbols, quantity, mistakes, aliases, tuple(slips))
     ex = Exercise(key, level, kind, title, judge, symbols, quantity, rtol, atol, unit, hint,
                   bool(written), bool(precision))
     EXERCISES[key] = ex
@@ -366,7 +371,7 @@ def _as_expression(answer, symbols, quantity, aliases=None):
     return expr, ""
 
 
-def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None):
+def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None, slips=()):
     allowed = {normalised(s) for s in symbols}
     renames = {normalised(a): sp.Symbol(n) for a, n in (aliases or {}).items()}
 
@@ -402,6 +407,13 @@ def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None):
             except Exception:  # noqa: BLE001 - a mistake that cannot be evaluated does not apply
                 continue
             if same(got, typical):
+                return False, message
+        for transform, message in slips:
+            try:
+                undone = [_evaluate(sp.sympify(transform(expr)), p) for p in points]
+            except Exception:  # noqa: BLE001 - a transform that cannot apply names nothing
+                continue
+            if same(undone, values):
                 return False, message
         return False, ""
     judge.mistakes = mistakes

@@ -2,14 +2,16 @@
 
 This module ships to students: it holds no answer. A numeric reference is computed from the
 library when a check runs (inside the exercise's judge); the derivation's reference and every
-model solution are in the lecturer's answer key (``answer_key/nb03.py``). The helpers here all
-take arguments: none returns a passing answer when called without one.
+model solution are in the lecturer's answer key (``answer_key/nb03.py``). No helper here
+returns an exercise's answer, whatever its arguments: each reference is computed inside its
+exercise's ``reference`` lambda, and the helpers build tracks or compute wrong variants.
 """
 
 from dataclasses import replace
 
 import numpy as np
 import sympy as sp
+from scipy.optimize import brentq
 
 import railvib_lib as rv
 
@@ -24,13 +26,20 @@ def _track(support="booted_sleeper", fastener="rail_pad"):
 _F31 = 150.0  # Hz
 
 
-def _two_mass_tf(f, eta_p, eta_b, with_rail=True):
-    """|k_p k_b / Delta| of the booted sleeper with the rail pad, written out with numpy.
+_SLIPS31 = {"undamped": (0.0, 0.0, True, 1.0), "pad only": (0.25, 0.0, True, 1.0),
+            "bearing only": (0.0, 0.25, True, 1.0), "no rail": (0.25, 0.25, False, 1.0),
+            "omega = f": (0.25, 0.25, True, 1.0 / (2 * np.pi))}
 
-    The model answer and its typical wrong variants (no damping, no rail mass, omega = f).
+
+def _slipped_tf(slip):
+    """|k_p k_b / Delta| at 150 Hz on the booted sleeper with the rail pad, with one typical slip.
+
+    ``slip`` is a key of ``_SLIPS31`` (no damping, one layer damped only, no rail mass, omega
+    taken as f); every one of them gives a wrong value.
     """
+    eta_p, eta_b, with_rail, scale = _SLIPS31[slip]
     t = _track()
-    w2 = (2 * np.pi * f) ** 2
+    w2 = (2 * np.pi * _F31 * scale) ** 2
     kp, kb = t.pad.stiffness * (1 + 1j * eta_p), t.bearing.stiffness * (1 + 1j * eta_b)
     mr = t.rail.mass_per_length if with_rail else 0.0
     return float(abs(kp * kb / (kp * (kb - t.mass * w2) - mr * w2 * (kp + kb - t.mass * w2))))
@@ -38,16 +47,16 @@ def _two_mass_tf(f, eta_p, eta_b, with_rail=True):
 
 register("03.1", "warm-up", "numeric", "T_F at 150 Hz from the closed form of Eq. (12)",
          reference=lambda: float(rv.force_transmissibility(_track(), _F31)),
-         mistakes=((lambda: _two_mass_tf(_F31, 0.0, 0.0),
+         mistakes=((lambda: _slipped_tf("undamped"),
                     "this is the undamped T_F: give both layers the complex stiffness "
                     "k (1 + 0.25 i)"),
-                   (lambda: _two_mass_tf(_F31, 0.25, 0.0),
+                   (lambda: _slipped_tf("pad only"),
                     "only the pad is damped here: the bearing has the loss factor 0.25 too"),
-                   (lambda: _two_mass_tf(_F31, 0.0, 0.25),
+                   (lambda: _slipped_tf("bearing only"),
                     "only the bearing is damped here: the pad has the loss factor 0.25 too"),
-                   (lambda: _two_mass_tf(_F31, 0.25, 0.25, with_rail=False),
+                   (lambda: _slipped_tf("no rail"),
                     "the rail's own mass is missing: m_r = rho_r A_r sits on the pad"),
-                   (lambda: _two_mass_tf(_F31 / (2 * np.pi), 0.25, 0.25),
+                   (lambda: _slipped_tf("omega = f"),
                     "this is T_F at omega = 150 rad/s: the frequency is f = 150 Hz, "
                     "omega = 2 pi f")),
          rtol=1e-3, unit="",
@@ -56,15 +65,15 @@ register("03.1", "warm-up", "numeric", "T_F at 150 Hz from the closed form of Eq
 
 
 # ----------------------------------------------------------------------------- 03.2
-def _local_ratio(track, f):
-    """New/old force per metre under the load at ``f`` (Hz) when E_r of ``track`` is doubled."""
-    stiffer = replace(track, rail=replace(track.rail, youngs_modulus=2 * track.rail.youngs_modulus))
-    return float(rv.force_transmissibility_density(stiffer, f, 0.0)
-                 / rv.force_transmissibility_density(track, f, 0.0))
+def _stiffer_rail(track):
+    """``track`` with its rail's Young's modulus doubled."""
+    return replace(track, rail=replace(track.rail, youngs_modulus=2 * track.rail.youngs_modulus))
 
 
 register("03.2", "core", "numeric", "force per metre under the load when E_r is doubled",
-         reference=lambda: _local_ratio(_track(), 10.0),
+         reference=lambda: float(
+             rv.force_transmissibility_density(_stiffer_rail(_track()), 10.0, 0.0)
+             / rv.force_transmissibility_density(_track(), 10.0, 0.0)),
          mistakes=((lambda: 1.0,
                     "that is the total force, which does not change; the force per metre under "
                     "the load does, as a stiffer rail spreads the load further"),
@@ -84,27 +93,31 @@ register("03.2", "core", "numeric", "force per metre under the load when E_r is 
 
 
 # ----------------------------------------------------------------------------- 03.3
-def _crossing(track):
-    """The frequency (Hz) above which T_F < 1 on ``track``: T_F = 1 between f_n and 2 f_n."""
-    from scipy.optimize import brentq
+def _tf_minus_one(track):
+    """f (Hz) -> T_F(f) - 1 on ``track``, for a root search."""
+    return lambda x: rv.force_transmissibility(track, x) - 1.0
 
-    fn = rv.natural_frequency(track)
-    return float(brentq(lambda x: rv.force_transmissibility(track, x) - 1.0, fn, 2 * fn,
-                        xtol=1e-10))
+
+def _fn(support):
+    return rv.natural_frequency(_track(support))
 
 
 register("03.3", "core", "numeric", "where the slab track with the soft fastener starts to isolate",
-         reference=lambda: _crossing(_track("floating_slab", "super_elastic")),
+         reference=lambda: float(brentq(_tf_minus_one(_track("floating_slab", "super_elastic")),
+                                        _fn("floating_slab"), 2 * _fn("floating_slab"),
+                                        xtol=1e-10)),
          mistakes=((lambda: np.sqrt(2) * rv.natural_frequency(_track("floating_slab")),
                     "this is sqrt(2) f_n, the rule of one mass on a spring: the full model's "
                     "T_F crosses one elsewhere; solve T_F = 1 on it"),
                    (lambda: rv.natural_frequency(_track("floating_slab")),
                     "this is f_n itself, where T_F is above one: the track isolates only above "
                     "a higher frequency"),
-                   (lambda: _crossing(_track("floating_slab", "rail_pad")),
+                   (lambda: brentq(_tf_minus_one(_track("floating_slab", "rail_pad")),
+                                   _fn("floating_slab"), 2 * _fn("floating_slab")),
                     "this is the floating slab with the rail pad: the exercise's track has the "
                     "super-elastic fastener"),
-                   (lambda: _crossing(_track("booted_sleeper", "super_elastic")),
+                   (lambda: brentq(_tf_minus_one(_track("booted_sleeper", "super_elastic")),
+                                   _fn("booted_sleeper"), 2 * _fn("booted_sleeper")),
                     "this is the booted sleeper's crossing: the exercise's track is the floating "
                     "slab")),
          rtol=2e-3, unit="Hz",
@@ -144,7 +157,15 @@ register("03.4", "core", "derivation", "the lower two-mass frequency with a rigi
                     "rigid pad they do not")),
          hint="with a rigid pad, ask which masses are forced to move together and which spring "
               "then carries them; or expand omega^2 of c.two_mass.lower in epsilon = 1/k_p",
+         slips=((lambda e: sp.sqrt(e),
+                      "this is omega^2, in (rad/s)^2: the question asks for omega itself"),
+                     (lambda e: 2 * sp.pi * e,
+                      "this is a frequency f in Hz, omega/(2 pi): the question asks for the "
+                      "angular frequency omega in rad/s"),
+                     (lambda e: -e, "this is the negative root: a natural frequency omega is "
+                                    "positive")),
          written=True)
+
 
 
 # ----------------------------------------------------------------------------- 03.5

@@ -2,8 +2,9 @@
 
 This module ships to students: it holds no answer. A numeric reference is computed from the
 library when a check runs (inside the exercise's judge); the derivation's reference and every
-model solution are in the lecturer's answer key (``answer_key/nb04.py``). The helpers here all
-take arguments: none returns a passing answer when called without one.
+model solution are in the lecturer's answer key (``answer_key/nb04.py``). No helper here
+returns an exercise's answer, whatever its arguments: each reference is computed inside its
+exercise's ``reference`` lambda, and the helpers build tracks or compute wrong variants.
 """
 
 from dataclasses import replace
@@ -13,6 +14,7 @@ import sympy as sp
 
 import railvib_lib as rv
 
+from . import _core
 from ._core import register
 
 # ----------------------------------------------------------------------------- 04.1
@@ -20,14 +22,9 @@ _BARE = 700.0  # the paper's wheel (unsprung) mass, kg
 _F41 = 100.0  # Hz
 
 
-def _mass_receptance(mass, omega):
-    """alpha^w = -1/(M omega^2) of a free mass, m/N, for the typical slips of 04.1 (omega given)."""
-    return -1.0 / (mass * omega**2)
-
-
 register("04.1", "warm-up", "numeric", "receptance of the bare 700 kg wheel at 100 Hz",
          reference=lambda: float(np.real(rv.wheel_receptance(rv.Wheel(_BARE), _F41))),  # real
-         mistakes=((lambda: _mass_receptance(_BARE, _F41),
+         mistakes=((lambda: -1.0 / (_BARE * _F41**2),
                     "this uses omega = 100 rad/s: at f = 100 Hz the angular frequency is "
                     "omega = 2 pi f"),
                    (lambda: -1.0 / (_BARE * 2 * np.pi * _F41),
@@ -95,7 +92,16 @@ register("04.3", "core", "derivation",
                     "the bogie is free, not held: the suspension pulls it along")),
          hint="write Newton's law in amplitudes for each body (the suspension acts on both, in "
               "opposite directions), then solve the pair for the bogie's X_B, not for X_w",
+         slips=((lambda e: -e,
+                      "the sign is wrong: check the sign convention (downward positive, "
+                      "e^{i omega t}) in both Newton's laws, and which way the suspension pulls "
+                      "each body"),
+                     (lambda e: e.xreplace({s: -s for s in e.free_symbols
+                                            if _core.normalised(s.name) == "cps"}),
+                      "the damper's sign is wrong: with e^{i omega t} its force is "
+                      "+i omega c_ps times the stretch, as the spring's is +k_ps times it")),
          written=True)
+
 
 # ----------------------------------------------------------------------------- 04.4
 _F44 = 80.0  # Hz
@@ -106,29 +112,40 @@ def _slab_pad():
     return rv.paper_track("floating_slab", "rail_pad")
 
 
-def _eq17_variant(wheel, *, sign_w=1.0, contact=True, moduli=False):
-    """|F| of Eq. (17) at 80 Hz, N, for ``wheel`` on the slab track, with one typical slip."""
-    track = _slab_pad()
-    terms = (sign_w * complex(rv.wheel_receptance(wheel, _F44)),
-             1.0 / wheel.contact_stiffness if contact else 0.0,
-             complex(rv.rail_receptance(track, _F44)))
-    total = sum(abs(a) for a in terms) if moduli else sum(terms)
-    return float(abs(_R44 / total))
+def _slipped_eq17(slip):
+    """|F| of Eq. (17) at 80 Hz, N, on the slab track with the paper's wheel, with one slip.
+
+    ``slip`` is "sign" (the wheel's receptance subtracted), "no contact" (alpha^c left out) or
+    "moduli" (the moduli of the receptances added); each gives a wrong value.
+    """
+    wheel = rv.PAPER_WHEEL
+    terms = [complex(rv.wheel_receptance(wheel, _F44)), 1.0 / wheel.contact_stiffness,
+             complex(rv.rail_receptance(_slab_pad(), _F44))]
+    if slip == "sign":
+        terms[0] = -terms[0]
+    elif slip == "no contact":
+        terms[1] = 0.0
+    elif slip == "moduli":
+        terms = [abs(a) for a in terms]
+    else:
+        raise ValueError(f"unknown slip {slip!r}")
+    return float(abs(_R44 / sum(terms)))
 
 
 register("04.4", "core", "numeric",
          "Eq. (17) step by step: |F| at 80 Hz, slab track with the rail pad",
          reference=lambda: float(abs(rv.interaction_force(_slab_pad(), rv.PAPER_WHEEL, _F44,
                                                           _R44))),
-         mistakes=((lambda: _eq17_variant(rv.PAPER_WHEEL, sign_w=-1.0),
+         mistakes=((lambda: _slipped_eq17("sign"),
                     "the wheel's receptance has the wrong sign: rv.wheel_receptance is already in "
                     "the convention of Eq. (16), add it as it is"),
-                   (lambda: _eq17_variant(rv.PAPER_WHEEL, contact=False),
+                   (lambda: _slipped_eq17("no contact"),
                     "the contact spring is missing: alpha^c = 1/k_H is in series with wheel and "
                     "rail (rv.contact_receptance)"),
-                   (lambda: _eq17_variant(rv.Wheel(700.0)),
+                   (lambda: float(abs(rv.interaction_force(_slab_pad(), rv.Wheel(_BARE), _F44,
+                                                           _R44))),
                     "this is reading A, the bare 700 kg wheel: use rv.PAPER_WHEEL (reading B)"),
-                   (lambda: _eq17_variant(rv.PAPER_WHEEL, moduli=True),
+                   (lambda: _slipped_eq17("moduli"),
                     "the moduli of the receptances were added: add them as complex numbers, so "
                     "that they can cancel"),
                    (lambda: float(_R44 / abs(complex(rv.rail_receptance(_slab_pad(), _F44)))),
@@ -159,6 +176,16 @@ def _static_deflection(track):
     return DESIGN["wheel_load"] * float(rv.rail_receptance(undamped, 0.0).real)
 
 
+def _above(value, limit, digits):
+    """``value`` (> ``limit``) printed with at least ``digits`` decimals, and as many more as it
+    takes not to round down to the limit: a failed design never reads as a pass."""
+    while digits < 9 and float(f"{value:.{digits}f}") <= limit:
+        digits += 1
+    if float(f"{value:.{digits}f}") <= limit:
+        return f"just over {limit:g}"
+    return f"{value:.{digits}f}"
+
+
 def _fastener_design(answer):
     try:
         kp = float(answer)
@@ -176,11 +203,11 @@ def _fastener_design(answer):
     deflection = _static_deflection(track)
     msgs = []
     if peak > DESIGN["max_force"]:
-        msgs.append(f"|F| reaches {peak:.1f} N at {f_peak:.1f} Hz "
+        msgs.append(f"|F| reaches {_above(peak, DESIGN['max_force'], 1)} N at {f_peak:.1f} Hz "
                     f"(limit {DESIGN['max_force']:g} N)")
     if deflection > DESIGN["max_deflection"]:
         msgs.append(f"the static rail deflection of the undamped track is "
-                    f"{deflection * 1e3:.2f} mm "
+                    f"{_above(deflection * 1e3, DESIGN['max_deflection'] * 1e3, 3)} mm "
                     f"(limit {DESIGN['max_deflection'] * 1e3:g} mm)")
     if msgs:
         return False, "; ".join(msgs)

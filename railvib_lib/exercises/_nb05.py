@@ -7,10 +7,9 @@ solutions and the symbolic reference live in the answer key (``answer_key/nb05.p
 student edition does not ship. Every helper here takes an argument: none returns a passing answer.
 """
 
-from functools import lru_cache
-
 import numpy as np
 import sympy as sp
+from scipy.optimize import brentq
 
 import railvib_lib as rv
 from railvib_lib.symbols import k_b, k_p, m_r, rho_l
@@ -68,19 +67,17 @@ def _number(answer, name, unit, lo, hi):
     return value
 
 
+def _shown(value, limit, decimals):
+    """``value`` with ``decimals`` decimals, or more until it no longer rounds to ``limit``."""
+    while decimals < 6 and round(value, decimals) == round(limit, decimals):
+        decimals += 1
+    return f"{value:.{decimals}f}"
+
+
 # ----------------------------------------------------------------------------- 05.1
-@lru_cache(maxsize=4)
-def _pad_for(target_hz):
-    """k_p (N/m^2) whose pad-force peak on the booted sleeper is at ``target_hz`` (bisection)."""
-    lo, hi = 20e6, 100e6
-    for _ in range(40):
-        mid = 0.5 * (lo + hi)
-        lo, hi = (mid, hi) if _pad_peak(_booted(mid), 100.0, 200.0) < target_hz else (lo, mid)
-    return 0.5 * (lo + hi)
-
-
 register("05.1", "warm-up", "numeric", "the pad that puts the pad-force peak at 150 Hz",
-         reference=lambda: _pad_for(150.0),
+         reference=lambda: brentq(lambda kp: _pad_peak(_booted(kp), 100.0, 200.0) - 150.0,
+                                  20e6, 100e6, xtol=1e3),
          mistakes=((lambda: rv.CHN60.mass_per_length * (2 * np.pi * 150.0) ** 2,
                     "this pad puts the single-mass estimate, a sleeper held still, at 150 Hz; the "
                     "sleeper moves against the rail and lifts the real peak: read the explorer's "
@@ -89,8 +86,8 @@ register("05.1", "warm-up", "numeric", "the pad that puts the pad-force peak at 
                     "this scales k_p in proportion to the frequency; the peak moves roughly with "
                     "the square root of k_p")),
          rtol=0.025, unit="N/m²",   # a peak within 1 % of 150 Hz is within about 2 % in k_p
-         hint="move the pad slider until the readout's pad-force peak says 150 Hz (the peak rises "
-              "with k_p), and give k_p in N/m², not in the slider's MN/m²")
+         hint="move the pad slider until the readout's pad-force peak says 150 Hz: the peak rises "
+              "with k_p, so step up when it is low and down when it is high")
 
 
 # ----------------------------------------------------------------------------- 05.2
@@ -108,8 +105,6 @@ register("05.2", "core", "derivation", "the one-liner's first-order correction i
                    (lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / rho_l,
                     "this adds the sleeper's own k_b/rho_l, as if the bearing acted on the sleeper "
                     "alone; in the upper mode the rail moves too, so only part of it counts"),
-                   (lambda: _one_liner(k_p, k_b, rho_l, m_r) - k_b * m_r / (rho_l * (m_r + rho_l)),
-                    "the correction has the wrong sign: a stiffer bearing raises the upper mode"),
                    (lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / (m_r + rho_l),
                     "this puts the bearing under both masses moving together, which is the lower "
                     "mode's picture, not the upper mode's")),
@@ -132,8 +127,9 @@ def _sleeper_design(answer):
     if peak is None:
         return False, f"no pad resonance found with rho_l = {mass:g} kg/m"
     ok = peak < _PEAK_MAX_3
-    return ok, (f"The pad-force peak is at {peak:.1f} Hz (below {_PEAK_MAX_3:.0f} Hz)" if ok else
-                f"the pad-force peak is at {peak:.1f} Hz, not below {_PEAK_MAX_3:.0f} Hz")
+    shown = _shown(peak, _PEAK_MAX_3, 1)
+    return ok, (f"The pad-force peak is at {shown} Hz (below {_PEAK_MAX_3:.0f} Hz)" if ok else
+                f"the pad-force peak is at {shown} Hz, not below {_PEAK_MAX_3:.0f} Hz")
 
 
 register("05.3", "stretch", "design", "a sleeper heavy enough to put the rail pad's peak below 210 Hz",
@@ -154,18 +150,22 @@ def _pad_design(answer):
     deflection = _static_deflection(kp)
     problems = []
     if reduction < _REDUCTION_MIN_4:
-        problems.append(f"the wheel/rail force at 100 Hz is only {reduction:.1f} dB below the rail pad's")
+        problems.append(f"the wheel/rail force at 100 Hz is only "
+                        f"{_shown(reduction, _REDUCTION_MIN_4, 1)} dB below the rail pad's "
+                        f"(at least {_REDUCTION_MIN_4:.0f} dB asked)")
     if deflection > _DEFLECTION_MAX_4:
-        problems.append(f"the static deflection is {deflection * 1e3:.2f} mm, more than "
+        problems.append(f"the static deflection is "
+                        f"{_shown(deflection * 1e3, _DEFLECTION_MAX_4 * 1e3, 2)} mm, more than "
                         f"{_DEFLECTION_MAX_4 * 1e3:.1f} mm")
     if problems:
         return False, "; ".join(problems)
-    return True, (f"It gives {reduction:.1f} dB less wheel/rail force at 100 Hz and "
-                  f"{deflection * 1e3:.2f} mm static deflection")
+    return True, (f"It gives {_shown(reduction, _REDUCTION_MIN_4, 1)} dB less wheel/rail force "
+                  f"at 100 Hz and {_shown(deflection * 1e3, _DEFLECTION_MAX_4 * 1e3, 2)} mm "
+                  "static deflection")
 
 
 register("05.4", "core", "design", "a pad for 15 dB less wheel/rail force at 100 Hz, deflection <= 3.5 mm",
          property=_pad_design,
-         hint="a softer pad lowers the force at 100 Hz but lets the rail sink further under the "
-              "wheel: look for the window between the two limits",
+         hint="the force at 100 Hz and the static deflection both change with k_p: scan k_p, "
+              "compute both for each pad, and keep the pads that meet both limits",
          written=True)

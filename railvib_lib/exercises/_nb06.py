@@ -25,19 +25,24 @@ SPACING = 0.6   # m, the notebook's sleeper spacing
 RAIL_LOSS = 0.02  # the notebook's rail loss factor for the discrete model
 
 
+def _shown(value, limit, decimals):
+    """``value`` with ``decimals`` decimals, or more until it no longer rounds to ``limit``."""
+    while decimals < 6 and round(value, decimals) == round(limit, decimals):
+        decimals += 1
+    return f"{value:.{decimals}f}"
+
+
 # ---------------------------------------------------------------- 06.1 Timoshenko cut-off
-def _cut_off(rail, shear=None):
-    """f_c = sqrt(shear / (rho I)) / 2 pi, Hz, with ``shear`` = kappa G A (the default)."""
-    gak = rail.shear_coefficient * rail.shear_modulus * rail.area if shear is None else shear
-    return float(np.sqrt(gak / (rail.density * rail.second_moment)) / (2 * np.pi))
-
-
 register("06.1", "warm-up", "numeric", "the cut-on frequency of the Timoshenko rail's second wave",
-         reference=lambda: _cut_off(rv.CHN60),
-         mistakes=((lambda: _cut_off(rv.CHN60, rv.CHN60.shear_modulus * rv.CHN60.area),
+         reference=lambda: float(np.sqrt(rv.CHN60.shear_coefficient * rv.CHN60.shear_modulus
+                                         * rv.CHN60.area
+                                         / (rv.CHN60.density * rv.CHN60.second_moment))
+                                 / (2 * np.pi)),
+         mistakes=((lambda ref: ref / np.sqrt(rv.CHN60.shear_coefficient),
                     "the shear coefficient kappa is missing: the shear stiffness of the section is "
                     "kappa G A_r, not G A_r"),
-                   (lambda: _cut_off(rv.CHN60, rv.CHN60.youngs_modulus * rv.CHN60.area),
+                   (lambda ref: ref * np.sqrt(rv.CHN60.youngs_modulus / rv.CHN60.shear_coefficient
+                                              / rv.CHN60.shear_modulus),
                     "this uses Young's modulus E_r where the shear stiffness kappa G of the section "
                     "belongs")),
          unit="Hz", rtol=1e-3,   # 1e-3: "about 5000 Hz", read off Figure 1, is not accepted
@@ -58,9 +63,6 @@ register("06.2", "core", "derivation",
          mistakes=((lambda: _euler_pp(L),
                     "this is the Euler rail's pinned-pinned omega^2: with chi = 0 the shear term "
                     "kappa G A_r is still there"),
-                   (lambda: _euler_pp(L) / (1 - E_r * I_r * (sp.pi / L) ** 2 / (kappa * G * A_r)),
-                    "the shear correction has the wrong sign: shear makes the span softer, so it "
-                    "lowers the frequency"),
                    (lambda: E_r * I_r * (sp.pi / L) ** 4 / (rho_r * A_r + rho_r * I_r * (sp.pi / L) ** 2),
                     "this is the rotary inertia's correction (the Rayleigh beam), not the shear's: "
                     "put chi = 0 and keep G finite")),
@@ -82,13 +84,16 @@ def _spacing_design(answer):
     if not lo <= spacing <= hi:
         return False, f"a sleeper spacing is between {lo} and {hi} m; got {spacing:g} m"
     f_pp = rv.pinned_pinned_frequency(rv.CHN60, spacing, beam="timoshenko")
+    shown = _shown(f_pp, TARGET, 0)
     if f_pp < TARGET:
-        return False, f"with a Timoshenko rail f_pp = {f_pp:.0f} Hz at {spacing:.3f} m, below {TARGET:.0f} Hz"
+        return False, (f"with a Timoshenko rail f_pp = {shown} Hz at {spacing:.3f} m, below "
+                       f"{TARGET:.0f} Hz")
     wider = rv.pinned_pinned_frequency(rv.CHN60, spacing + 0.01, beam="timoshenko")
     if wider >= TARGET:
-        return False, (f"f_pp = {f_pp:.0f} Hz: 1 cm wider ({spacing + 0.01:.3f} m) still gives "
-                       f"{wider:.0f} Hz, so you can save sleepers")
-    return True, f"f_pp = {f_pp:.0f} Hz at {spacing:.3f} m, and 1 cm wider would be {wider:.0f} Hz"
+        return False, (f"f_pp = {shown} Hz at {spacing:.3f} m: still above {TARGET:.0f} Hz with a "
+                       "spacing at least 1 cm wider, so you can save sleepers")
+    return True, (f"f_pp = {shown} Hz at {spacing:.3f} m, and 1 cm wider would be "
+                  f"{_shown(wider, TARGET, 0)} Hz")
 
 
 register("06.3", "core", "design", "the widest sleeper spacing that keeps the pinned-pinned peak above 1 kHz",
@@ -106,37 +111,48 @@ def _track(pad_per_metre, beam_rail=None):
                             rv.Layer(25e6 * SPACING, 0.25), SPACING, n_sleepers=241)
 
 
-@lru_cache(maxsize=None)
-def _split(pad_per_metre, beam):
-    """max over 0.9-1.1 f_pp of 20 log10 |alpha(mid-span) / alpha(above a sleeper)|, dB."""
-    from scipy.optimize import minimize_scalar
-
-    track = _track(pad_per_metre)
-
+def _level(track, beam):
+    """f (Hz) -> 20 log10 |alpha(mid-span) / alpha(above a sleeper)| of a discrete track, dB."""
     def level(f):
         above = rv.discrete_rail_receptance(track, f, beam=beam)
-        mid = rv.discrete_rail_receptance(track, f, load_at=SPACING / 2, beam=beam)
+        mid = rv.discrete_rail_receptance(track, f, load_at=track.spacing / 2, beam=beam)
         return 20 * np.log10(np.abs(mid / above))
+    return level
 
-    f_pp = rv.pinned_pinned_frequency(track.rail, SPACING, beam)
-    f = np.linspace(0.9, 1.1, 121) * f_pp
-    db = level(f)
-    j = int(np.argmax(db))
+
+def _near_pp(track, beam):
+    """The band 0.9 to 1.1 times the pinned-pinned frequency of a discrete track's rail, Hz."""
+    f_pp = rv.pinned_pinned_frequency(track.rail, track.spacing, beam)
+    return 0.9 * f_pp, 1.1 * f_pp
+
+
+def _highest(func, lo, hi, n=121):
+    """The largest value of ``func`` on [lo, hi]: the best of ``n`` grid points, refined by a
+    bounded minimisation around it (``func`` takes an array or a float)."""
+    from scipy.optimize import minimize_scalar
+
+    f = np.linspace(lo, hi, n)
+    values = func(f)
+    j = int(np.argmax(values))
     step = f[1] - f[0]
-    best = minimize_scalar(lambda x: -float(level(x)), bounds=(f[j] - step, f[j] + step),
+    best = minimize_scalar(lambda x: -float(func(x)), bounds=(f[j] - step, f[j] + step),
                            method="bounded", options={"xatol": 1e-2})
-    return float(max(-best.fun, db[j]))
+    return float(max(-best.fun, values[j]))
 
 
 register("06.4", "stretch", "numeric", "the pinned-pinned split with the super-elastic fastener",
-         reference=lambda: _split(20e6, "timoshenko"),
-         mistakes=((lambda ref: -ref,
-                    "this is above a sleeper over mid-span: the split is the mid-span receptance "
-                    "over the one above a sleeper"),
-                   (lambda: _split(100e6, "timoshenko"),
+         # lru_cache: the discrete track is slow, and a check runs its reference and mistakes
+         reference=lru_cache(maxsize=None)(
+             lambda: _highest(_level(_track(20e6), "timoshenko"),
+                              *_near_pp(_track(20e6), "timoshenko"))),
+         mistakes=((lru_cache(maxsize=None)(
+                       lambda: _highest(_level(_track(100e6), "timoshenko"),
+                                        *_near_pp(_track(100e6), "timoshenko"))),
                     "this is the rail pad's split: put the super-elastic fastener's 20 MN/m² "
                     "(times L per support) on the track"),
-                   (lambda: _split(20e6, "euler"),
+                   (lru_cache(maxsize=None)(
+                       lambda: _highest(_level(_track(20e6), "euler"),
+                                        *_near_pp(_track(20e6), "euler"))),
                     "this is the split of an Euler rail: the exercise asks for the Timoshenko rail")),
          unit="dB", rtol=0.0, atol=0.05,          # dB: an absolute tolerance
          hint="the lecture's split function on the discrete track with the soft fastener per "
@@ -155,16 +171,11 @@ def _lower_two_mass(track):
     return float(np.sqrt(w2.min()) / (2 * np.pi))
 
 
-def _speed(f_hz, spacing):
-    """The train speed (km/h) at which sleepers every ``spacing`` m pass at ``f_hz``."""
-    return f_hz * spacing * 3.6
-
-
 register("06.5", "warm-up", "numeric",
          "the speed at which sleeper passing excites the booted-sleeper resonance",
-         reference=lambda: _speed(_lower_two_mass(rv.paper_track("booted_sleeper")), SPACING),
-         mistakes=((lambda: _speed(float(rv.natural_frequency(rv.paper_track("booted_sleeper"))),
-                                   SPACING),
+         reference=lambda: _lower_two_mass(rv.paper_track("booted_sleeper")) * SPACING * 3.6,
+         mistakes=((lambda: float(rv.natural_frequency(rv.paper_track("booted_sleeper")))
+                    * SPACING * 3.6,
                     "this uses the paper's estimate sqrt(k_b/rho_l)/2pi, not the resonance: take "
                     "the lower two-mass frequency"),
                    (lambda ref: ref * 2 * np.pi,

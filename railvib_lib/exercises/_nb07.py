@@ -2,7 +2,8 @@
 
 This module ships with the student edition: it holds no answer. A numeric reference is computed
 from the library (:mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`) when a check runs, inside
-the lambda given to :func:`register`; the helpers here all take the exercise's data as arguments.
+the lambda given to :func:`register`; no helper here computes an asked quantity, whatever its
+arguments (they build a band's edges, a force curve, a mistake, a deflection for the design).
 The model solutions are in :mod:`railvib_lib.exercises.answer_key.nb07` (the lecturer's copy only).
 """
 
@@ -13,27 +14,22 @@ import railvib_lib as rv
 from ._core import register
 
 
-def _kmh(v):
-    return v / 3.6
-
-
 # ---------------------------------------------------------------- 07.1: f = v / lambda
-def _band_wavelengths(speed_kmh, centre):
-    """[shortest, longest] roughness wavelength (m) exciting the band ``centre`` at ``speed_kmh``."""
+def _edges(centre):
+    """The exact [lower, upper] edge frequencies (Hz) of the one-third-octave band ``centre``."""
     _, lower, upper = rv.third_octave_bands(centre, centre)
-    v = _kmh(speed_kmh)
-    return [float(v / upper[0]), float(v / lower[0])]
+    return float(lower[0]), float(upper[0])
 
 
 register("07.1", "warm-up", "numeric", "the roughness wavelengths that excite the 40 Hz band at 120 km/h",
-         reference=lambda: _band_wavelengths(120.0, 40.0),
+         reference=lambda: [(120.0 / 3.6) / _edges(40.0)[1], (120.0 / 3.6) / _edges(40.0)[0]],
          mistakes=((lambda ref: 3.6 * np.asarray(ref), "the speed is still in km/h: lambda = v/f needs "
                     "v in m/s"),
-                   (lambda: _band_wavelengths(120.0, 31.5), "these are the wavelengths of the 31.5 Hz "
-                    "band: use the 40 Hz band's own edges"),
-                   (lambda: _band_wavelengths(120.0, 50.0), "these are the wavelengths of the 50 Hz "
-                    "band: use the 40 Hz band's own edges"),
-                   (lambda: [_kmh(120.0) / 40.0] * 2, "both numbers are the centre frequency's "
+                   (lambda: [(120.0 / 3.6) / _edges(31.5)[1], (120.0 / 3.6) / _edges(31.5)[0]],
+                    "these are the wavelengths of the 31.5 Hz band: use the 40 Hz band's own edges"),
+                   (lambda: [(120.0 / 3.6) / _edges(50.0)[1], (120.0 / 3.6) / _edges(50.0)[0]],
+                    "these are the wavelengths of the 50 Hz band: use the 40 Hz band's own edges"),
+                   (lambda: [(120.0 / 3.6) / 40.0] * 2, "both numbers are the centre frequency's "
                     "wavelength: the band runs from its lower to its upper edge")),
          unit="m", rtol=1e-2,
          hint="work in m/s, and take the band's two edge frequencies, not its centre; the higher "
@@ -42,28 +38,25 @@ register("07.1", "warm-up", "numeric", "the roughness wavelengths that excite th
 
 
 # ---------------------------------------------------------------- 07.2: interpolate the ISO 3095 table
-def _iso_level(speed_kmh, centre):
-    """ISO 3095 limit level (dB re 1 um) the library reads for the band ``centre`` at ``speed_kmh``."""
-    return float(rv.roughness_band_levels(rv.third_octave_bands(centre, centre), _kmh(speed_kmh))[0])
-
-
 def _linear_in_wavelength(speed_kmh, centre):
     """The same level interpolated linearly in lambda, not in log10(lambda)."""
     lam, level = rv.ISO3095_ROUGHNESS_LIMIT
     order = np.argsort(lam)
-    return float(np.interp(_kmh(speed_kmh) / centre, lam[order], level[order]))
+    return float(np.interp((speed_kmh / 3.6) / centre, lam[order], level[order]))
 
 
 register("07.2", "core", "numeric", "ISO 3095 limit level in the 250 Hz band at 100 km/h",
-         reference=lambda: _iso_level(100.0, 250.0),
+         reference=lambda: float(rv.roughness_band_levels(rv.third_octave_bands(250, 250),
+                                                           100.0 / 3.6)[0]),
          mistakes=((lambda: _linear_in_wavelength(100.0, 250.0),
                     "this is interpolated linearly in lambda: the table is read linearly in log10(lambda)"),
                    (lambda: 4.9, "this is the 10 cm entry itself: interpolate between the two entries "
                     "around lambda"),
                    (lambda: 7.0, "this is the 12.5 cm entry itself: interpolate between the two entries "
                     "around lambda"),
-                   (lambda: _iso_level(100.0 * 3.6, 250.0), "the speed was multiplied by 3.6: divide "
-                    "km/h by 3.6 for m/s")),
+                   (lambda: float(rv.roughness_band_levels(rv.third_octave_bands(250, 250),
+                                                           100.0)[0]),
+                    "the speed was multiplied by 3.6: divide km/h by 3.6 for m/s")),
          unit="dB re 1 um", rtol=5e-4, atol=0.03,      # a level: judged to 0.03 dB
          hint="find the wavelength the band's nominal centre sees at this speed, the two table entries "
               "on either side of it, and interpolate on a logarithmic wavelength axis",
@@ -71,17 +64,10 @@ register("07.2", "core", "numeric", "ISO 3095 limit level in the 250 Hz band at 
 
 
 # ---------------------------------------------------------------- 07.3: a band force level by quadrature
-def _band_level(support, fastener, centre, speed_kmh):
-    """Band force level into the structure, dB re 1 N, from the library (``rv.band_force_levels``)."""
-    track = rv.paper_track(support, fastener)
-    return float(rv.band_force_levels(track, rv.PAPER_WHEEL, rv.third_octave_bands(centre, centre),
-                                      _kmh(speed_kmh))[0])
-
-
 def _centre_only(support, fastener, centre, speed_kmh):
     """The mistake: |F_b/R|^2 at the centre frequency only."""
     track = rv.paper_track(support, fastener)
-    rough = rv.roughness_band_levels(rv.third_octave_bands(centre, centre), _kmh(speed_kmh))[0]
+    rough = rv.roughness_band_levels(rv.third_octave_bands(centre, centre), speed_kmh / 3.6)[0]
     h = abs(complex(rv.transfer_function(track, rv.PAPER_WHEEL, np.array([float(centre)]))[0]))
     return float(rough + 20 * np.log10(h * 1e-6))
 
@@ -90,7 +76,7 @@ def _mean_of_modulus(support, fastener, centre, speed_kmh):
     """The mistake: the band mean of |F_b/R|, squared, instead of the band mean of |F_b/R|^2."""
     track = rv.paper_track(support, fastener)
     bands = rv.third_octave_bands(centre, centre)
-    rough = rv.roughness_band_levels(bands, _kmh(speed_kmh))[0]
+    rough = rv.roughness_band_levels(bands, speed_kmh / 3.6)[0]
     f = np.linspace(bands[1][0], bands[2][0], 4001)
     h = np.abs(rv.transfer_function(track, rv.PAPER_WHEEL, f))
     return float(rough + 20 * np.log10(np.trapezoid(h, f) / (f[-1] - f[0]) * 1e-6))
@@ -100,7 +86,9 @@ _SLAB_SE_80 = ("floating_slab", "super_elastic", 80.0, 80.0)
 
 register("07.3", "core", "numeric",
          "band force level into the structure, floating slab + super-elastic, 80 Hz band, 80 km/h",
-         reference=lambda: _band_level(*_SLAB_SE_80),
+         reference=lambda: float(rv.band_force_levels(rv.paper_track("floating_slab", "super_elastic"),
+                                                      rv.PAPER_WHEEL, rv.third_octave_bands(80, 80),
+                                                      80.0 / 3.6)[0]),
          mistakes=((lambda: _centre_only(*_SLAB_SE_80),
                     "this is |F_b/R|^2 at the centre frequency only: average it over the whole band"),
                    (lambda: _mean_of_modulus(*_SLAB_SE_80),
@@ -128,6 +116,13 @@ def _static_deflection(kp):
     return float(_WHEEL_LOAD * np.real(rv.rail_receptance(undamped, 0.0)))
 
 
+def _past(value, limit, above, decimals=2):
+    """``value`` printed with enough decimals that it reads on its side of ``limit`` (never as it)."""
+    while decimals < 9 and (round(value, decimals) > limit) != above:
+        decimals += 1
+    return f"{value:.{decimals}f}"
+
+
 def _pad_design(answer):
     kp = float(answer)
     if not np.isfinite(kp) or kp <= 0:
@@ -144,9 +139,11 @@ def _pad_design(answer):
     sink = _static_deflection(kp)
     problems = []
     if sink > _DEFLECTION_MAX:
-        problems.append(f"the rail sinks {sink * 1e3:.2f} mm under the 100 kN wheel, more than 3.5 mm")
+        problems.append(f"the rail sinks {_past(sink * 1e3, 3.5, True, 3)} mm under the 100 kN wheel "
+                        "(limit 3.5 mm)")
     if il[worst] < _TARGET:
-        problems.append(f"the insertion loss is only {il[worst]:.2f} dB in the {centres[worst]:g} Hz band")
+        problems.append(f"the insertion loss is only {_past(il[worst], _TARGET, False)} dB in the "
+                        f"{centres[worst]:g} Hz band (target 9 dB)")
     if problems:
         return False, f"with k_p = {kp / 1e6:.3g} MN/m² " + " and ".join(problems)
     return True, (f"with k_p = {kp / 1e6:.3g} MN/m² the insertion loss is at least {il[worst]:.2f} dB in "
@@ -163,36 +160,42 @@ register("07.4", "stretch", "design",
 
 
 # ---------------------------------------------------------------- 07.5: the bogie and the low peak
-def _low_peak(track, wheel):
-    """First maximum of the wheel/rail force |F/R| between 10 and 50 Hz, Hz."""
+def _force_curve(wheel):
+    """|F/R| (N/m) of the wheel/rail force on the booted sleeper + rail pad, 10 to 50 Hz: (f, |F/R|)."""
     f = np.linspace(10.0, 50.0, 40001)
-    h = np.abs(rv.transfer_function(track, wheel, f, "interaction"))
-    i = np.flatnonzero((h[1:-1] > h[:-2]) & (h[1:-1] > h[2:]))[0] + 1
-    return float(f[i])
+    return f, np.abs(rv.transfer_function(rv.paper_track("booted_sleeper", "rail_pad"), wheel, f,
+                                          "interaction"))
 
 
-def _bogie_times(factor, rigid=False):
-    """The booted sleeper + rail pad's low peak with ``factor`` times the paper's bogie mass, Hz.
+def _first_max(curve):
+    """The abscissa of the first interior local maximum of a sampled curve ``(x, y)``."""
+    x, y = curve
+    return float(x[np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] > y[2:]))[0] + 1])
 
-    ``rigid``: the wheel and that bogie as one rigid mass (no suspension between them).
-    """
-    w = rv.PAPER_WHEEL
-    wheel = (rv.Wheel(w.mass + factor * w.bogie_mass) if rigid else
-             rv.Wheel(w.mass, factor * w.bogie_mass, w.suspension_stiffness, w.suspension_damping,
-                      w.contact_stiffness))
-    return _low_peak(rv.paper_track("booted_sleeper", "rail_pad"), wheel)
+
+def _rigid(mass):
+    """A wheel with no suspension: one rigid ``mass`` (kg) on the contact spring."""
+    return rv.Wheel(mass)
+
+
+_W = rv.PAPER_WHEEL
 
 
 register("07.5", "core", "numeric",
          "low-frequency peak of the wheel/rail force with twice the bogie mass (booted sleeper, rail pad)",
-         reference=lambda: _bogie_times(2.0),
-         mistakes=((lambda: _bogie_times(1.0), "this is the peak with the paper's own bogie: double "
-                    "bogie_mass"),
-                    (lambda: _bogie_times(2.0, rigid=True), "this is the rigid mass of wheel plus doubled "
-                     "bogie (the comparison): keep the suspension and its damper"),
-                    (lambda: _bogie_times(0.0, rigid=True), "this is the bare wheel: the bogie is missing"),
-                    (lambda: _bogie_times(1.0, rigid=True), "this is the paper's wheel and bogie as one "
-                     "rigid mass: keep the suspension, double only the bogie")),
+         reference=lambda: _first_max(_force_curve(rv.Wheel(
+             _W.mass, 2 * _W.bogie_mass, _W.suspension_stiffness, _W.suspension_damping,
+             _W.contact_stiffness))),
+         mistakes=((lambda: _first_max(_force_curve(_W)), "this is the peak with the paper's own "
+                    "bogie: double bogie_mass"),
+                   (lambda: _first_max(_force_curve(_rigid(_W.mass + 2 * _W.bogie_mass))),
+                    "this is the rigid mass of wheel plus doubled bogie (the comparison): keep the "
+                    "suspension and its damper"),
+                   (lambda: _first_max(_force_curve(_rigid(_W.mass))),
+                    "this is the bare wheel: the bogie is missing"),
+                   (lambda: _first_max(_force_curve(_rigid(_W.mass + _W.bogie_mass))),
+                    "this is the paper's wheel and bogie as one rigid mass: keep the suspension, "
+                    "double only the bogie")),
          unit="Hz", rtol=1e-2,
          hint="change only the bogie's mass of the paper's wheel, keep its suspension and damper, and "
               "look for the first maximum of the wheel/rail force above 10 Hz",

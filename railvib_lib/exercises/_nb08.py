@@ -2,14 +2,13 @@
 
 This module ships with the student edition: it holds no answer. A numeric reference is computed
 from the library (:mod:`railvib_lib.decay`, :mod:`railvib_lib.bands`, :mod:`railvib_lib.wheel`)
-when a check runs, inside the lambda given to :func:`register`; the helpers take the exercise's
-data as arguments. The symbolic reference of 08.2 and the model solutions are in
+when a check runs, inside the lambda given to :func:`register` (or inside the design's property);
+no helper here computes an asked quantity, whatever its arguments. The symbolic reference of 08.2 and the model solutions are in
 :mod:`railvib_lib.exercises.answer_key.nb08` (the lecturer's copy only).
 """
 
 import math
 from dataclasses import replace
-from functools import lru_cache
 
 import numpy as np
 import sympy as sp
@@ -48,24 +47,17 @@ def _en_weights(p):
     return w
 
 
-def _floor(spacing, weights=None, db=DB_E):
-    """DB / (sum of the weights x spacing), dB/m: every |X_n| = |X_0| (``weights`` default EN's)."""
-    if weights is None:
-        weights = _en_weights(rv.EN15461_POSITIONS)
-    return float(db / (np.sum(weights) * spacing))
-
-
 _POSITIONS = np.asarray(rv.EN15461_POSITIONS, dtype=float)
 
 register("08.1", "warm-up", "numeric", "the smallest TDR the EN 15461 sum can return (L = 0.6 m)",
-         reference=lambda: _floor(SPACING),
-         mistakes=((lambda: _floor(SPACING, [_POSITIONS[-1]]),
+         reference=lambda: float(DB_E / (np.sum(_en_weights(_POSITIONS)) * SPACING)),
+         mistakes=((lambda: float(DB_E / (_POSITIONS[-1] * SPACING)),
                     "this divides by the farthest position (66 spans, DR_min): the sum holds the "
                     "weights, whose total is not 66 spans"),
-                   (lambda: _floor(SPACING, db=2 * DB_E),
+                   (lambda: float(2 * DB_E / (np.sum(_en_weights(_POSITIONS)) * SPACING)),
                     "this uses 20 log10(e): the EN formula's ratios are of |X|^2, so 10 log10(e)"),
-                   (lambda: _floor(1.0), "this is per span, not per metre: the spans are 0.6 m long"),
-                   (lambda: _floor(SPACING, [len(_POSITIONS)]),
+                   (lambda: float(DB_E / np.sum(_en_weights(_POSITIONS))), "this is per span, not per metre: the spans are 0.6 m long"),
+                   (lambda: float(DB_E / (len(_POSITIONS) * SPACING)),
                     "this counts the positions: the sum weights each by its Delta x_n")),
          unit="dB/m", rtol=5e-3,
          hint="with no decay every ratio in the sum is one, so only the weights are left: add them "
@@ -93,14 +85,6 @@ def _band_tdr(support, fastener, eta, centre):
                                     rv.third_octave_bands(centre, centre))[0])
 
 
-@lru_cache(maxsize=None)
-def _restoring_loss_factor(centre, support="booted_sleeper"):
-    """The eta_r that gives ``support`` + super-elastic the rail pad's TDR in the band ``centre``."""
-    target = _band_tdr(support, "rail_pad", RAIL_LOSS, centre)
-    return float(brentq(lambda eta: _band_tdr(support, "super_elastic", eta, centre) - target,
-                        0.021, 0.2, xtol=1e-7))
-
-
 def _in_proportion(centre):
     """The naive guess: 0.02 times the ratio of the two tracks' band TDRs."""
     return RAIL_LOSS * (_band_tdr("booted_sleeper", "rail_pad", RAIL_LOSS, centre)
@@ -109,7 +93,10 @@ def _in_proportion(centre):
 
 register("08.3", "core", "numeric",
          "the rail loss factor that gives the super-elastic booted-sleeper track the rail pad's 1 kHz TDR",
-         reference=lambda: _restoring_loss_factor(1000.0),
+         reference=lambda: float(brentq(
+             lambda eta: (_band_tdr("booted_sleeper", "super_elastic", eta, 1000.0)
+                          - _band_tdr("booted_sleeper", "rail_pad", RAIL_LOSS, 1000.0)),
+             0.021, 0.2, xtol=1e-7)),
          mistakes=((lambda: RAIL_LOSS, "that is the rail's loss factor as it is: find the one that "
                     "restores the rail pad's TDR"),
                    (lambda: 2 * RAIL_LOSS, "doubling eta_r is a guess: solve for the eta_r that gives the "
@@ -137,12 +124,6 @@ def _il_80(kp):
     return float(rv.insertion_loss(_slab(kp), ref, rv.PAPER_WHEEL, rv.third_octave_bands(80, 80))[0])
 
 
-@lru_cache(maxsize=None)
-def _stiffest(target):
-    """The k_p (N/m²) where the 80 Hz band's insertion loss falls to ``target`` dB (it falls as k_p rises)."""
-    return float(brentq(lambda kp: _il_80(kp) - target, 20e6, 60e6, xtol=1.0))
-
-
 def _rail_power_total(track, bands=None, speed=SPEED, points=16):
     """Rail sound power summed over the bands, dB (arbitrary reference), ISO 3095 limit at ``speed``:
     sum_b 10^(L_R,b/10) <|v(0)/R|^2 / TDR(f)>_b, the band mean on ``points`` log-spaced frequencies."""
@@ -159,11 +140,6 @@ def _rail_power_total(track, bands=None, speed=SPEED, points=16):
     return float(10 * np.log10(np.sum(rough * mean)))
 
 
-def _noise_cost(kp):
-    """Change of the rail's sound power, 250-2000 Hz, slab with k_p against the slab with the rail pad, dB."""
-    return _rail_power_total(_slab(kp)) - _rail_power_total(_paper("floating_slab", "rail_pad"))
-
-
 def _design(answer):
     try:
         kp, cost = (float(x) for x in answer)
@@ -177,12 +153,15 @@ def _design(answer):
         return False, f"k_p = {kp:.3g} N/m² is far stiffer than any fastener; give it in N/m²"
     il = _il_80(kp)
     if il < _IL_TARGET - 1e-6:   # (a student's brentq root may land a hair below 10 dB)
-        return False, f"with k_p = {kp / 1e6:.4g} MN/m² the 80 Hz band has only {il:.2f} dB of insertion loss"
-    limit = _stiffest(_IL_TARGET)
+        shown = next(f"{il:.{d}f}" for d in range(2, 10) if round(il, d) < _IL_TARGET or d == 9)
+        return False, (f"with k_p = {kp / 1e6:.4g} MN/m² the 80 Hz band has only {shown} dB of insertion "
+                       "loss (target 10 dB)")
+    # the insertion loss falls as k_p rises: one crossing of the target between 20 and 60 MN/m²
+    limit = float(brentq(lambda k: _il_80(k) - _IL_TARGET, 20e6, 60e6, xtol=1.0))
     if kp < (1 - _TOLERANCE) * limit:
         return False, (f"k_p = {kp / 1e6:.4g} MN/m² gives {il:.2f} dB at 80 Hz, but a stiffer pad would too: "
                        "it is not the stiffest (within 5 %)")
-    true_cost = _noise_cost(kp)
+    true_cost = _rail_power_total(_slab(kp)) - _rail_power_total(_paper("floating_slab", "rail_pad"))
     if abs(cost - true_cost) > 0.05:
         return False, (f"k_p = {kp / 1e6:.4g} MN/m² is right ({il:.2f} dB at 80 Hz), but its noise cost is "
                        "not (within 0.05 dB)")

@@ -107,11 +107,6 @@ def single_mass_figure(etas=(0.0, 0.1, 0.25, 0.5)):
     return fig
 
 
-def _crossing(track: Track) -> float:
-    fn = _track.natural_frequency(track)
-    return optimize.brentq(lambda x: _track.force_transmissibility(track, x) - 1.0, fn, 2 * fn)
-
-
 def fig2_with_crossings(f=_plotting.PAPER_FREQUENCIES):
     """The paper's Fig. 2 (``plotting.fig2``) with sqrt(2) f_n and the actual T_F = 1 crossings.
 
@@ -135,7 +130,9 @@ def fig2_with_crossings(f=_plotting.PAPER_FREQUENCIES):
         ax.text(np.sqrt(2) * fn * 1.05, 5.0, rf"$\sqrt{{2}}f_n$ = {np.sqrt(2) * fn:.1f} Hz",
                 fontsize=8)
         for fastener in FASTENERS:
-            x = _crossing(paper_track(support, fastener))
+            track = paper_track(support, fastener)
+            x = optimize.brentq(lambda x: _track.force_transmissibility(track, x) - 1.0,
+                                fn, 2 * fn)
             ax.plot([x], [1.0], "o", color="C3", ms=6, mfc="none" if fastener == "super_elastic"
                     else "C3", label=f"$T_F$ falls below 1, {FASTENERS[fastener]['label']}")
         ax.legend(loc="lower left")

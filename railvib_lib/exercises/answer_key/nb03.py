@@ -5,14 +5,34 @@ import sympy as sp
 
 import railvib_lib as rv
 
-from .._nb03 import _F31, _crossing, _lower_mistake, _track, _two_mass_tf
+from .._nb03 import _F31, _lower_mistake, _slipped_tf, _track
 from ._provide import provide
+
+
+def _two_mass_tf(f, eta_p, eta_b, with_rail=True):
+    """|k_p k_b / Delta| of the booted sleeper with the rail pad, written out with numpy."""
+    t = _track()
+    w2 = (2 * np.pi * f) ** 2
+    kp, kb = t.pad.stiffness * (1 + 1j * eta_p), t.bearing.stiffness * (1 + 1j * eta_b)
+    mr = t.rail.mass_per_length if with_rail else 0.0
+    return float(abs(kp * kb / (kp * (kb - t.mass * w2) - mr * w2 * (kp + kb - t.mass * w2))))
+
+
+def _crossing(track):
+    """The frequency (Hz) above which T_F < 1 on ``track``, between f_n and 2 f_n."""
+    from scipy.optimize import brentq
+
+    fn = rv.natural_frequency(track)
+    return float(brentq(lambda x: rv.force_transmissibility(track, x) - 1.0, fn, 2 * fn,
+                        xtol=1e-10))
+
 
 # 03.1: the closed form written out; damping forgotten, rail mass forgotten, omega = f must fail.
 provide("03.1", solution=lambda: _two_mass_tf(_F31, 0.25, 0.25),
         wrong=(lambda: _two_mass_tf(_F31, 0.0, 0.0),
                lambda: _two_mass_tf(_F31, 0.25, 0.25, with_rail=False),
-               lambda: _two_mass_tf(_F31 / (2 * np.pi), 0.25, 0.25)))
+               lambda: _two_mass_tf(_F31 / (2 * np.pi), 0.25, 0.25),
+               lambda: _slipped_tf("pad only")))
 
 # 03.2: 2^(-1/4), the static beam's factor, at every frequency (to 4 significant figures too).
 provide("03.2", solution=lambda: 2.0 ** -0.25,

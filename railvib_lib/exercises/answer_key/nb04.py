@@ -5,8 +5,16 @@ import sympy as sp
 
 import railvib_lib as rv
 
-from .._nb04 import _BARE, _bogie_mistake, _eq17_variant, _vehicle_symbols
+from .._nb04 import _BARE, _F44, _R44, _bogie_mistake, _slab_pad, _slipped_eq17, _vehicle_symbols
 from ._provide import provide
+
+
+def _eq17_by_hand(wheel):
+    """|F| of Eq. (17) at 80 Hz, N, for ``wheel`` on the slab track, term by term."""
+    total = (complex(rv.wheel_receptance(wheel, _F44)) + 1.0 / wheel.contact_stiffness
+             + complex(rv.rail_receptance(_slab_pad(), _F44)))
+    return float(abs(_R44 / total))
+
 
 # 04.1: -1/(M_w omega^2); the sign, omega = f and an unsquared omega must fail.
 _W100 = 2 * np.pi * 100.0  # rad/s
@@ -57,14 +65,14 @@ def _bogie_conjugate_damper():  # K_s = k_ps - i omega c_ps
 
 provide("04.3", expected=_bogie_reference, solution=_bogie_solution,
         wrong=(lambda: -_bogie_reference(), _bogie_over_wheel, _bogie_conjugate_damper,
-               lambda: _bogie_mistake("wheel"), lambda: _bogie_mistake("bare")))
+               lambda: _bogie_mistake("wheel"), lambda: _bogie_mistake("bare"),
+               lambda: -_bogie_solution()))
 
 # 04.4: Eq. (17) term by term, reading B.
-provide("04.4", solution=lambda: _eq17_variant(rv.PAPER_WHEEL),
-        wrong=(lambda: _eq17_variant(rv.PAPER_WHEEL, sign_w=-1.0),
-               lambda: _eq17_variant(rv.PAPER_WHEEL, contact=False),
-               lambda: _eq17_variant(rv.Wheel(700.0)),
-               lambda: 1e6 * _eq17_variant(rv.PAPER_WHEEL)))
+provide("04.4", solution=lambda: _eq17_by_hand(rv.PAPER_WHEEL),
+        wrong=(lambda: _slipped_eq17("sign"), lambda: _slipped_eq17("no contact"),
+               lambda: _slipped_eq17("moduli"), lambda: _eq17_by_hand(rv.Wheel(700.0)),
+               lambda: 1e6 * _eq17_by_hand(rv.PAPER_WHEEL)))
 
 # 04.5: 27 MN/m², in the window 23.5-30.5 MN/m²; the rail pad, too stiff a fastener, the
 # paper's super-elastic one (92 N but it sags 1.80 mm), too soft a one and MN/m² typed as N/m²

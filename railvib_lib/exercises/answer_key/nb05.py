@@ -23,7 +23,9 @@ provide("05.2", expected=_first_order,
         solution=lambda: ((k_p * (m_r + rho_l) ** 2 + k_b * m_r ** 2)
                           / (m_r * rho_l * (m_r + rho_l))),
         wrong=(lambda: _one_liner(k_p, k_b, rho_l, m_r),               # no correction at all
-               lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / rho_l))  # the sleeper's k_b/rho_l
+               lambda: _one_liner(k_p, k_b, rho_l, m_r) + k_b / rho_l,   # the sleeper's k_b/rho_l
+               # the correction with the wrong sign (not shipped: its flip is the answer)
+               lambda: _one_liner(k_p, k_b, rho_l, m_r) - k_b * m_r / (rho_l * (m_r + rho_l))))
 
 provide("05.3", solution=lambda: 1100.0,
         wrong=(lambda: 300.0,            # the paper's sleeper: 224.7 Hz

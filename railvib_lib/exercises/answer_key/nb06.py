@@ -6,7 +6,8 @@ import sympy as sp
 import railvib_lib as rv
 from railvib_lib.symbols import A_r, E_r, I_r, rho_r
 
-from .._nb06 import SPACING, G, L, _euler_pp, _split, kappa
+from .._core import EXERCISES
+from .._nb06 import SPACING, G, L, _euler_pp, kappa
 from ._provide import provide
 
 
@@ -31,10 +32,15 @@ provide("06.3", solution=lambda: 0.63,
                lambda: 0.60,    # above 1 kHz, but 1 cm more would still do
                lambda: 0.30))   # not a sensible spacing
 
+def _mistake(key, i):
+    """The value of exercise ``key``'s registered mistake ``i`` (its cache is shared)."""
+    return EXERCISES[key].judge.mistakes[i][0]()
+
+
 provide("06.4", solution=lambda: 4.12,
-        wrong=(lambda: _split(100e6, "timoshenko"),   # the rail pad's split
-               lambda: _split(20e6, "euler"),         # an Euler rail
-               lambda: -_split(20e6, "timoshenko")))  # above a sleeper over mid-span
+        wrong=(lambda: _mistake("06.4", 0),   # the rail pad's split
+               lambda: _mistake("06.4", 1),   # an Euler rail
+               lambda: -4.12))                # above a sleeper over mid-span (not shipped)
 
 provide("06.5", solution=lambda: 41.741 * SPACING * 3.6,
         wrong=(lambda: float(rv.natural_frequency(rv.paper_track("booted_sleeper"))) * SPACING * 3.6,

@@ -15,9 +15,9 @@ def _wavelengths_by_hand():
 
 provide("07.1", solution=_wavelengths_by_hand,
         wrong=(lambda: [120 / (40 * 10 ** 0.05), 120 / (40 * 10 ** -0.05)],   # km/h not converted
-               lambda: _nb07._band_wavelengths(120.0, 40.0)[::-1],            # longest first
+               lambda: _wavelengths_by_hand()[::-1],                          # longest first
                lambda: 120 / 3.6 / 40,                                        # the centre only
-               lambda: _nb07._band_wavelengths(80.0, 40.0)))                  # the wrong speed
+               lambda: [80 / 120 * x for x in _wavelengths_by_hand()]))       # the wrong speed
 
 
 def _log_interpolation():
@@ -41,7 +41,7 @@ def _band_level_by_trapezoid():
 provide("07.3", solution=_band_level_by_trapezoid,
         wrong=(lambda: _nb07._centre_only(*_nb07._SLAB_SE_80),
                lambda: _nb07._mean_of_modulus(*_nb07._SLAB_SE_80),
-               lambda: _nb07._band_level(*_nb07._SLAB_SE_80) + 120.0))
+               lambda: _band_level_by_trapezoid() + 120.0))
 
 # 07.4: any k_p from about 21.5 to 23.5 MN/m² passes; a round one, so no printed number matches it
 provide("07.4", solution=lambda: 23e6,
@@ -51,7 +51,16 @@ provide("07.4", solution=lambda: 23e6,
                lambda: 100e6,                       # the rail pad itself: 0 dB
                lambda: 23.0))                       # in MN/m², not N/m²
 
-provide("07.5", solution=lambda: _nb07._bogie_times(2.0),
-        wrong=(lambda: _nb07._bogie_times(1.0),                  # the paper's bogie: 24.4 Hz
-               lambda: _nb07._bogie_times(0.0, rigid=True),      # the bare wheel
-               lambda: _nb07._bogie_times(2.0, rigid=True)))     # rigid wheel + doubled bogie
+def _bogie_times(factor, rigid=False):
+    """The booted sleeper + rail pad's low peak with ``factor`` times the paper's bogie mass, Hz."""
+    w = rv.PAPER_WHEEL
+    wheel = (rv.Wheel(w.mass + factor * w.bogie_mass) if rigid else
+             rv.Wheel(w.mass, factor * w.bogie_mass, w.suspension_stiffness, w.suspension_damping,
+                      w.contact_stiffness))
+    return _nb07._first_max(_nb07._force_curve(wheel))
+
+
+provide("07.5", solution=lambda: _bogie_times(2.0),
+        wrong=(lambda: _bogie_times(1.0),                  # the paper's bogie: 24.4 Hz
+               lambda: _bogie_times(0.0, rigid=True),      # the bare wheel
+               lambda: _bogie_times(2.0, rigid=True)))     # rigid wheel + doubled bogie
