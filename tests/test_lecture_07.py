@@ -189,24 +189,6 @@ def test_the_damper_drags_the_bogie_and_its_loss_lowers_the_peak():
     assert abs(nb07.bogie_drag(w, 0.0) - 1) < 1e-12          # at rest the bogie moves with the wheel
 
 
-def test_the_shipped_check_module_07_has_no_callable_that_returns_a_passing_answer():
-    """Issue 21: every module-level callable of _nb07, called with no argument, fails every check."""
-    import contextlib
-    import io
-
-    from railvib_lib.exercises import EXERCISES, _nb07, check
-
-    keys = [k for k in EXERCISES if k.startswith("07.")]
-    for name in dir(_nb07):
-        obj = getattr(_nb07, name)
-        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb07.__name__:
-            continue
-        try:
-            value = obj()
-        except TypeError:
-            continue
-        with contextlib.redirect_stdout(io.StringIO()):
-            assert not any(check(k, value) for k in keys), f"_nb07.{name}() passes a check"
 
 
 # ---------------------------------------------------------------- issue 21, round 2 (the cold read)

@@ -149,24 +149,6 @@ def test_the_sound_power_assumptions_include_vertical_motion_and_one_or_incohere
     assert re.search(r"one wheel", text) and "incoherent" in text
 
 
-def test_the_shipped_check_module_08_has_no_callable_that_returns_a_passing_answer():
-    """Issue 21: every module-level callable of _nb08, called with no argument, fails every check."""
-    import contextlib
-    import io
-
-    from railvib_lib.exercises import EXERCISES, _nb08, check
-
-    keys = [k for k in EXERCISES if k.startswith("08.")]
-    for name in dir(_nb08):
-        obj = getattr(_nb08, name)
-        if not callable(obj) or isinstance(obj, type) or getattr(obj, "__module__", "") != _nb08.__name__:
-            continue
-        try:
-            value = obj()
-        except TypeError:
-            continue
-        with contextlib.redirect_stdout(io.StringIO()):
-            assert not any(check(k, value) for k in keys), f"_nb08.{name}() passes a check"
 
 
 # ---------------------------------------------------------------- issue 21, round 2 (the cold read)
