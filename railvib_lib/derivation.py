@@ -27,7 +27,8 @@ paper does not give them).
 from __future__ import annotations
 
 from math import comb
-from types import SimpleNamespace
+import threading
+from types import MappingProxyType, SimpleNamespace
 
 import numpy as np
 import sympy as sp
@@ -95,7 +96,9 @@ PRINTED = {
 
 #: The printed equations as they must be read: Eq. (2)'s d^2/dt^2 is the partial derivative
 #: of x_s(z, t) (the mass layer's displacement depends on z too; Eq. (11) says how).
-PRINTED_READ = {**PRINTED, 2: PRINTED[2].subs(x_s_of_t, x_s)}
+PRINTED_READ = MappingProxyType({**PRINTED, 2: PRINTED[2].subs(x_s_of_t, x_s)})
+# read-only, so that no cell can change what the paper printed for the rest of a kernel (issue 24)
+PRINTED = MappingProxyType(PRINTED)
 
 
 # ----------------------------------------------------------------------------- Eqs. (1)-(4)
@@ -501,10 +504,32 @@ def chain(cache=True):
     does not derive them again: the file is a pickle of exactly what the steps returned,
     keyed on this module's source. ``cache=False`` derives everything afresh (and neither
     reads nor writes the file); the tests compare the two.
+
+    Each call returns a copy of the namespaces (the sympy expressions, which cannot change, are
+    shared): ``c.point_receptance *= 2`` changes that copy only, never what later calls, the
+    library's :func:`evaluate` or the exercises' checks see.
     """
-    global _CHAIN
     if not cache:
         return _build_chain()
+    return _copied(_shared_chain())
+
+
+def _copied(obj):
+    """A copy of the chain's containers (namespaces, dicts, lists), sharing the expressions."""
+    if isinstance(obj, SimpleNamespace):
+        return SimpleNamespace(**{k: _copied(v) for k, v in vars(obj).items()})
+    if isinstance(obj, dict):
+        return {k: _copied(v) for k, v in obj.items()}
+    if isinstance(obj, list):
+        return [_copied(v) for v in obj]
+    if isinstance(obj, tuple) and not hasattr(obj, "_fields"):
+        return tuple(_copied(v) for v in obj)
+    return obj
+
+
+def _shared_chain():
+    """The chain, built or read from the disk cache once per process (not to be changed)."""
+    global _CHAIN
     if _CHAIN is not None:
         return _CHAIN
     import os
@@ -531,6 +556,7 @@ def chain(cache=True):
 
 NAMES = ("rail_receptance", "mass_receptance", "pad_force", "bearing_force", "interaction_force")
 _FUNCS = {}
+_FUNCS_LOCK = threading.Lock()
 
 
 def _final_expressions(c):
@@ -557,11 +583,18 @@ def _final_expressions(c):
 
 
 def _functions():
-    """Lambdify the chain's final expressions once."""
-    if _FUNCS:
+    """Lambdify the chain's final expressions once.
+
+    Built into a local dictionary and published whole, under a lock: another thread never sees
+    the cache before it holds every function (issue 24: a second thread used to get a KeyError).
+    """
+    if len(_FUNCS) == len(NAMES):
         return _FUNCS
-    for name, (args, expr) in chain().final.items():
-        _FUNCS[name] = sp.lambdify(args, expr, "numpy")
+    with _FUNCS_LOCK:
+        if len(_FUNCS) != len(NAMES):
+            funcs = {name: sp.lambdify(args, expr, "numpy")
+                     for name, (args, expr) in _shared_chain().final.items()}
+            _FUNCS.update(funcs)
     return _FUNCS
 
 

@@ -239,3 +239,72 @@ def test_evaluate_rejects_bad_input():
         d.evaluate("interaction_force", track, 10.0)
     with pytest.raises(ValueError, match="frequency"):
         d.evaluate("rail_receptance", track, -1.0)
+
+
+def test_evaluate_from_eight_threads_at_once_while_its_cache_is_built(monkeypatch):
+    """Issue 24, item 4: the lambdified functions' cache was visible before it was complete, so a
+    second thread in the first seconds got ``KeyError: 'interaction_force'``. Here lambdify is
+    slowed down, so that the other threads surely arrive while the first one builds the cache."""
+    import threading
+    import time
+
+    import numpy as np
+
+    import railvib_lib as rv
+    from railvib_lib import derivation
+
+    lambdify = derivation.sp.lambdify
+
+    def slow(*args, **kwargs):
+        time.sleep(0.1)
+        return lambdify(*args, **kwargs)
+
+    derivation.chain()              # the chain itself is not what is tested here
+    derivation._FUNCS.clear()       # as in a fresh kernel: the first call builds the cache
+    monkeypatch.setattr(derivation.sp, "lambdify", slow)
+    track, f = rv.paper_track(), np.linspace(0.0, 500.0, 11)
+    results, errors = [None] * 8, []
+
+    def work(i):
+        try:
+            name = "interaction_force" if i % 2 else "rail_receptance"
+            results[i] = derivation.evaluate(name, track, f, wheel=rv.PAPER_WHEEL)
+        except Exception as err:  # noqa: BLE001 - collected, then reported by the assert
+            errors.append(repr(err))
+
+    threads = [threading.Thread(target=work, args=(i,)) for i in range(8)]
+    threads[0].start()
+    time.sleep(0.25)                # the first thread is inside the build (5 x 0.1 s)
+    for t in threads[1:]:
+        t.start()
+    for t in threads:
+        t.join()
+    monkeypatch.undo()
+    assert not errors, errors
+    alone = {n: derivation.evaluate(n, track, f, wheel=rv.PAPER_WHEEL)
+             for n in ("rail_receptance", "interaction_force")}
+    for i, r in enumerate(results):
+        np.testing.assert_array_equal(r, alone["interaction_force" if i % 2 else "rail_receptance"])
+
+
+def test_chain_returns_a_copy_and_printed_is_read_only():
+    """Issue 24, item 5: ``c = chain(); c.point_receptance *= 2`` changed the expected answers for
+    the rest of the kernel, and PRINTED was a plain dict anyone could change."""
+    import pytest
+    import sympy as sp
+
+    from railvib_lib import derivation
+    from railvib_lib.exercises import answer_key, check
+
+    c = derivation.chain()
+    right = c.point_receptance
+    c.point_receptance *= 2
+    c.eq12.pad = sp.Integer(0)
+    fresh = derivation.chain()
+    assert fresh.point_receptance == right and fresh.eq12.pad != 0
+    assert not check("02.1", c.point_receptance)      # the doubled one is not accepted
+    assert check("02.1", answer_key.solution("02.1"))
+    with pytest.raises(TypeError):
+        derivation.PRINTED[4] = sp.Integer(0)
+    with pytest.raises(TypeError):
+        derivation.PRINTED_READ[2] = sp.Integer(0)
