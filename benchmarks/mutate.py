@@ -84,7 +84,7 @@ def m(name, what, *edits, issue=""):
 
 P, T, B, W, D, BA, E = ("railvib_lib/parameters.py", "railvib_lib/track.py", "railvib_lib/beams.py",
                         "railvib_lib/wheel.py", "railvib_lib/discrete.py", "railvib_lib/bands.py",
-                        "railvib_lib/explorer.py")
+                        "railvib_lib/modes.py")
 
 MUTANTS = [
     # ------------------------------------------------------------------ parameters

@@ -29,7 +29,12 @@ def test_defaults(explorer):
     assert c["support"].value == "booted_sleeper"
     assert 4 < 10 ** c["pad_stiffness"].min < 6 and 400 < 10 ** c["pad_stiffness"].max < 600  # a log slider
     assert {"pad_stiffness", "support", "mass", "bearing_stiffness", "loss_factor", "show_references"} <= set(c)
-    assert explorer.figure is explorer.axes[0].figure
+    assert explorer.figure is explorer.lines["pad"].figure
+    g = explorer.view.geometry  # where the browser draws: three panels, inside the figure
+    assert len(g["panels"]) == 3 and g["width"] == pytest.approx(820) and g["height"] > 300
+    for panel in g["panels"]:
+        assert 0 <= panel["left"] < panel["right"] <= g["width"]
+        assert 0 <= panel["top"] < panel["bottom"] <= g["height"]
 
 
 M_R = 7850.0 * 7.745e-3  # CHN60, kg/m (E = 2.1e11 Pa, I = 3.217e-5 m^4), typed here
@@ -116,6 +121,10 @@ def test_pad_slider_moves_the_peaks(explorer, kp):
     np.testing.assert_allclose(explorer.lines["transmitted"].get_ydata(), force * np.abs(fb), rtol=1e-9)
     if kp != 100.0:
         assert not np.allclose(before["pad"], explorer.lines["pad"].get_ydata())
+    # and what the browser is sent is the same (float32)
+    for name, y in (("pad", np.abs(fpad)), ("infrastructure", np.abs(fb)), ("wheel_rail", force),
+                    ("transmitted", force * np.abs(fb))):
+        np.testing.assert_allclose(explorer.view.curve(name), y, rtol=2e-7)
     assert f"{peaks['pad']:.1f} Hz" in explorer.readout.value
 
 
@@ -138,10 +147,12 @@ def test_support_preset_and_other_controls(explorer):
     sharp = explorer.lines["pad"].get_ydata().max()
     explorer.controls["loss_factor"].value = 0.25
     assert sharp > explorer.lines["pad"].get_ydata().max()
+    with_refs = grey_pixels(explorer.view.background)
     explorer.controls["show_references"].value = False
-    assert not any(line.get_visible() for line in explorer._ref.values())
+    without = grey_pixels(explorer.view.background)
     explorer.controls["show_references"].value = True
-    assert all(line.get_visible() for line in explorer._ref.values())
+    assert without < 0.8 * with_refs, (without, with_refs)  # the grey curves left the picture
+    assert grey_pixels(explorer.view.background) == with_refs  # and came back
     explorer.controls["support"].value = "booted_sleeper"
 
 
@@ -154,29 +165,66 @@ def test_slider_ranges_keep_the_model_physical(explorer):
     explorer.controls["loss_factor"].value = 0.25
 
 
-def test_figure_renders_the_static_layer_and_the_lines(explorer, tmp_path):
-    """The cached static layer (axes, ticks, legend) must be in every rendering, PNG and PDF."""
+def decode(png: bytes) -> np.ndarray:
+    import io
+
     import matplotlib.image as mimage
 
-    explorer.figure.canvas.draw()
-    buf = np.asarray(explorer.figure.canvas.buffer_rgba())
-    drawn = (buf[..., :3] < 250).any(-1).sum()
-    for dpi in (72, 150):
-        path = tmp_path / f"e{dpi}.png"
-        explorer.figure.savefig(path, dpi=dpi)
-        img = mimage.imread(path)
-        assert (img[..., :3] < 0.98).any(-1).sum() > 0.5 * drawn * (dpi / 100) ** 2
-    explorer.figure.savefig(tmp_path / "e.pdf")
-    assert (tmp_path / "e.pdf").stat().st_size > 10_000
-    # the cached route paints exactly what a full render of every artist paints
-    first = buf.copy()
-    explorer.figure.canvas.draw()
-    cached = np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
-    explorer._background.invalidate()
-    explorer.figure.canvas.draw()
-    fresh = np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
-    assert np.array_equal(first, cached) and np.array_equal(cached, fresh)
-    assert drawn > 20_000  # ticks, labels, legend and grid, not only the curves
+    return mimage.imread(io.BytesIO(png), format="png")
+
+
+def grey_pixels(png: bytes) -> int:
+    """Pixels of the paper's grey curves (0.6 grey) in a PNG."""
+    img = decode(png)[..., :3]
+    return int((np.abs(img - 0.6).max(-1) < 0.06).sum())
+
+
+def colour_pixels(img, hex_colour, tol=0.12) -> int:
+    rgb = np.array([int(hex_colour[i:i + 2], 16) / 255 for i in (1, 3, 5)])
+    return int((np.abs(img[..., :3] - rgb).max(-1) < tol).sum())
+
+
+def test_the_background_is_the_static_layer_and_the_snapshot_adds_the_curves(explorer):
+    """The browser draws the live curves over the background: the background must have the
+    axes, labels, legend and grey curves but not the live curves; the snapshot (the plain PNG
+    for readers without a kernel) has both."""
+    g = explorer.view.geometry
+    background = decode(explorer.view.background)
+    assert background.shape[:2] == (round(2 * g["height"]), round(2 * g["width"]))  # 2 px per px
+    snapshot = decode(explorer.snapshot())
+    assert snapshot.shape[:2] == (round(g["height"]), round(g["width"]))
+    drawn = (background[..., :3] < 0.98).any(-1).sum() / 4
+    assert drawn > 20_000  # ticks, labels, legend, grid and grey curves, not only the curves
+    blue_bg = colour_pixels(background, "#1f77b4") / 4  # the legend's handles only
+    blue_snap = colour_pixels(snapshot, "#1f77b4")
+    assert blue_snap > 1000 and blue_bg < 0.2 * blue_snap, (blue_bg, blue_snap)
+
+
+def test_the_geometry_puts_a_point_where_matplotlib_does(explorer):
+    """The browser's transform (live_curves.js: log10 and each panel's box and limits) puts a
+    point at the pixel matplotlib's own transData gives: to 0.05 px."""
+    g = explorer.view.geometry
+    height = explorer.figure.bbox.height
+    for panel, ax in zip(g["panels"], explorer._matplotlib().axes):
+        (lx0, lx1), (ly0, ly1) = np.log10(panel["xlim"]), np.log10(panel["ylim"])
+        for x, y in ((3.0, 0.5), (150.0, 2.0), (40.0, 123.0), (1000.0, 7.0)):
+            px = panel["left"] + (np.log10(x) - lx0) / (lx1 - lx0) * (panel["right"] - panel["left"])
+            py = panel["bottom"] - (np.log10(y) - ly0) / (ly1 - ly0) * (panel["bottom"] - panel["top"])
+            mx, my = ax.transData.transform((x, y))
+            assert (px, py) == pytest.approx((mx, height - my), abs=0.05)
+
+
+def test_the_snapshot_draws_the_pad_peak_dot_where_the_geometry_says(explorer):
+    explorer.controls["pad_stiffness"].value = 20.0
+    g, img = explorer.view.geometry, decode(explorer.snapshot())
+    marker = next(m for m in explorer.view.frame["markers"] if m["name"] == "pad")
+    panel = g["panels"][0]
+    (lx0, lx1), (ly0, ly1) = np.log10(panel["xlim"]), np.log10(panel["ylim"])
+    px = panel["left"] + (np.log10(marker["x"]) - lx0) / (lx1 - lx0) * (panel["right"] - panel["left"])
+    py = panel["bottom"] - (np.log10(marker["y"]) - ly0) / (ly1 - ly0) * (panel["bottom"] - panel["top"])
+    patch = img[int(py) - 1:int(py) + 2, int(px) - 1:int(px) + 2]
+    assert colour_pixels(patch, "#1f77b4") == 9  # the blue dot, 3 x 3 px around its centre
+    explorer.controls["pad_stiffness"].value = 100.0
 
 
 PAPER_TRACKS = [(s, f) for s in ("booted_sleeper", "floating_slab") for f in ("rail_pad", "super_elastic")]
@@ -217,7 +265,8 @@ def test_two_mass_estimate_is_the_pad_peak(explorer, support, fastener):
     # shown in the readout and as a marker line in the figure
     assert "two-mass" in explorer.readout.value
     assert f"{p['two_mass_estimate']:.1f} Hz" in explorer.readout.value
-    assert explorer.estimates["two_mass_estimate"].get_xdata()[0] == pytest.approx(p["two_mass_estimate"])
+    sent = {v["name"]: v["x"] for v in explorer.view.frame["vlines"]}
+    assert sent["two_mass_estimate"] == pytest.approx(p["two_mass_estimate"])
     set_track(explorer, "booted_sleeper", "rail_pad")
 
 
@@ -340,7 +389,9 @@ def test_no_pad_peak_at_the_upper_mode_is_reported_as_none():
     p = track_peaks(track)
     assert np.isnan(p["pad"]) and np.isfinite(p["pad_highest"])
     assert p["pad_highest"] == pytest.approx(p["two_mass_lower"], rel=0.05)
-    assert "none" in Explorer._readout_html(p)
+    from railvib_lib.explorer.readout import readout_html
+
+    assert "none" in readout_html(p)
 
 
 def test_readout_keeps_its_rows_and_never_prints_nan_or_minus_zero(explorer):
@@ -398,9 +449,9 @@ def test_random_slider_states_never_show_nan_and_markers_sit_on_their_curves(exp
             c[name].value = 10 ** rng.uniform(c[name].min, c[name].max)
         c["loss_factor"].value = rng.uniform(c["loss_factor"].min, c["loss_factor"].max)
         assert "nan" not in explorer.readout.value.lower(), explorer.readout.value
-        for name, marker in explorer.markers.items():
-            x, y = marker.get_data()
-            if np.isfinite(x[0]):
-                assert np.isclose(y[0], np.interp(x[0], explorer.f, explorer.lines[name].get_ydata()))
+        for marker in explorer.view.frame["markers"]:  # as sent to the browser
+            if marker["x"] is not None:
+                curve = explorer.view.curve(marker["name"])
+                assert np.isclose(marker["y"], np.interp(marker["x"], explorer.f, curve), rtol=1e-6)
     for name in ("pad_stiffness", "mass", "bearing_stiffness", "loss_factor"):
         c[name].value = {"pad_stiffness": 100.0, "mass": 300.0, "bearing_stiffness": 25.0, "loss_factor": 0.25}[name]

@@ -18,8 +18,12 @@ def explorer():
 
 
 def _pixels(explorer):
-    explorer.figure.canvas.draw()
-    return np.asarray(explorer.figure.canvas.buffer_rgba()).copy()
+    """What the browser shows: the static layer and the live curves (the snapshot PNG)."""
+    import io
+
+    import matplotlib.image as mimage
+
+    return mimage.imread(io.BytesIO(explorer.snapshot()), format="png")
 
 
 def test_the_toggle_swaps_only_the_right_panel(explorer):
@@ -29,7 +33,8 @@ def test_the_toggle_swaps_only_the_right_panel(explorer):
     explorer.controls["view"].value = "forces"
     again = _pixels(explorer)
     half = forces.shape[1] // 2
-    assert np.array_equal(forces[:, :half - 20], decay[:, :half - 20])  # the left panel stays
+    rows = int(explorer.view.geometry["panels"][0]["bottom"]) + 30  # above the legend, which changes
+    assert np.array_equal(forces[:rows, :half - 20], decay[:rows, :half - 20])  # the left panel stays
     assert (forces[:, half + 20:] != decay[:, half + 20:]).any(axis=-1).mean() > 0.02
     assert np.array_equal(forces, again)  # and back, pixel for pixel (the cached background follows)
 
@@ -58,12 +63,17 @@ def test_a_softer_pad_lowers_the_decay_rate_above_the_pad_resonance(explorer):
     band = (DECAY_FREQUENCIES > 400) & (DECAY_FREQUENCIES < 2000)
     c["view"].value = "decay"  # the curve is computed while it is shown
     c["pad_stiffness"].value = 100.0
-    stiff = explorer.decay_line.get_ydata()[band].copy()
+    stiff = explorer.view.curve("decay")[band].copy()  # as sent to the browser
     c["pad_stiffness"].value = 20.0
-    soft = explorer.decay_line.get_ydata()[band].copy()
+    soft = explorer.view.curve("decay")[band].copy()
     assert np.all(soft < stiff)
-    # and at the paper's super-elastic fastener the explorer's curve is the grey reference
-    assert np.allclose(explorer.decay_line.get_ydata(), explorer._decay_ref["super_elastic"].get_ydata())
+    # and at the paper's super-elastic fastener the explorer's curve is the library's decay rate
+    paper = with_rail_damping(rv.paper_track("booted_sleeper", "super_elastic"))
+    np.testing.assert_allclose(explorer.view.curve("decay"), rv.track_decay_rate(paper, DECAY_FREQUENCIES),
+                               rtol=2e-7)
+    c["view"].value = "forces"
+    assert explorer.view.curve("decay") is None  # not computed while hidden
+    c["view"].value = "decay"
     c["pad_stiffness"].value = 100.0
     c["view"].value = "forces"
 

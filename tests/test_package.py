@@ -99,6 +99,7 @@ def test_pip_install_of_the_wheel_gives_a_working_library(wheel, tmp_path):
             "railvib_lib.grading, railvib_lib.student; import numpy as np\n"
             "assert 'site-packages' in rv.__file__, rv.__file__\n"
             "assert len(ex.EXERCISES) >= 38 and ex.check('03.3', ex.solution('03.3'))\n"
+            "e = railvib_lib.explorer.Explorer(); assert 'render' in e.view._esm, 'live_curves.js'\n"
             "print(float(rv.force_transmissibility(rv.paper_track(), 100.0)))")
     run = subprocess.run([str(python), "-c", code], cwd=tmp_path, capture_output=True, text=True,
                          env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path)})

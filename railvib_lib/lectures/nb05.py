@@ -1,9 +1,8 @@
 """Figures and readouts of lecture 05 (the pad-stiffness explorer, Figs. 2 and 5).
 
-Lecture 05 runs under ``%matplotlib widget`` (the explorer is an ipympl widget), so every figure
-here is a :class:`matplotlib.figure.Figure` on an Agg canvas, outside pyplot: show it as a plain
-PNG with :func:`show` (it is then the same under any backend, and stored in the notebook as an
-image). Everything is computed from the library's public functions; nothing here holds an
+Every figure here is a :class:`matplotlib.figure.Figure` on an Agg canvas, outside pyplot: show
+it as a plain PNG with :func:`show` (it is then the same under any backend, and stored in the
+notebook as an image). Everything is computed from the library's public functions; nothing here holds an
 exercise's answer. Frequencies are in Hz, stiffnesses per metre of one rail in N/m^2 (the
 arguments named ``*_mn`` in MN/m^2), masses in kg per metre of rail.
 """
@@ -28,7 +27,7 @@ _plain = FuncFormatter(lambda value, _pos: f"{value:g}")
 
 
 def _figure(ncols=2, width=4.6, height=3.8):
-    """A figure on an Agg canvas, outside pyplot (the lecture's backend is ipympl)."""
+    """A figure on an Agg canvas, outside pyplot (the same under any backend)."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
     from matplotlib.figure import Figure
 
