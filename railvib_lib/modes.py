@@ -211,7 +211,8 @@ def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dic
         tracks; the lower mode for soft pads, on the booted sleeper below about
         7.2 MN/m^2); ``"infrastructure"``: highest peak of T_F; ``"wheel_rail"``:
         highest resonance peak of the wheel/rail force above 30 Hz (the coupled
-        wheel-track resonance); ``"pad_estimate"``: sqrt(k_p/m_r)/2pi, the rail on
+        wheel-track resonance; NaN where it lies lower, as on the slab with pads of
+        about 10 MN/m^2 and softer); ``"pad_estimate"``: sqrt(k_p/m_r)/2pi, the rail on
         the pad over a sleeper held still; ``"two_mass_estimate"`` and
         ``"two_mass_lower"``: the upper and lower undamped two-mass frequencies
         (:func:`two_mass_natural_frequencies`); ``"mass_spring_estimate"``:

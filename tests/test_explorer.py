@@ -1,5 +1,7 @@
 """The pad-stiffness explorer, headless (Agg): controls move the peaks and the lines."""
 
+import re
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -404,7 +406,7 @@ def test_readout_keeps_its_rows_and_never_prints_nan_or_minus_zero(explorer):
         explorer.controls["pad_stiffness"].value = kp
         html = explorer.readout.value
         rows.append(html.count("<tr>"))
-        assert "nan" not in html.lower() and "-0.0 %" not in html, (support, kp, html)
+        assert not re.search(r"\bnan\b", html.lower()) and "-0.0 %" not in html, (support, kp, html)
     explorer.controls["support"].value = "booted_sleeper"
     explorer.controls["pad_stiffness"].value = 100.0
     assert len(set(rows)) == 1, rows
@@ -448,7 +450,7 @@ def test_random_slider_states_never_show_nan_and_markers_sit_on_their_curves(exp
         for name in ("pad_stiffness", "mass", "bearing_stiffness"):
             c[name].value = 10 ** rng.uniform(c[name].min, c[name].max)
         c["loss_factor"].value = rng.uniform(c["loss_factor"].min, c["loss_factor"].max)
-        assert "nan" not in explorer.readout.value.lower(), explorer.readout.value
+        assert not re.search(r"\bnan\b", explorer.readout.value.lower()), explorer.readout.value
         for marker in explorer.view.frame["markers"]:  # as sent to the browser
             if marker["x"] is not None:
                 curve = explorer.view.curve(marker["name"])

@@ -86,5 +86,5 @@ def test_the_readout_names_its_roughness():
 
     e = Explorer()
     e.controls["pad_stiffness"].value = 20.0
-    assert "ISO 3095 roughness at 80 km/h" in e.readout.value
+    assert "ISO 3095 limit roughness at 80 km/h" in e.readout.value
     assert "+2.3 dB" in e.readout.value

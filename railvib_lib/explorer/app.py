@@ -176,7 +176,8 @@ class Explorer:
             ``"tdr_500"``: the EN 15461 track decay rate at 500 Hz, dB/m; ``"noise_change"``:
             the change of the rail's sound power over the 250-2,000 Hz bands for the ISO 3095
             roughness at 80 km/h, against the paper's rail pad on the same support, dB,
-            positive = louder (:func:`railvib_lib.modes.rail_noise_level`, as notebook 08).
+            positive = louder (:func:`railvib_lib.modes.rail_noise_level`, as notebook 08);
+            ``"rail_loss_factor"``: the rail's loss factor they assume.
         """
         return dict(self._decay)
 
@@ -233,7 +234,8 @@ class Explorer:
             self._noise_reference[support] = rail_noise_level(ref, self.wheel)
         self._decay = {"tdr_500": float(track_decay_rate(damped, 500.0)),
                        "noise_change": rail_noise_level(damped, self.wheel)
-                       - self._noise_reference[support]}
+                       - self._noise_reference[support],
+                       "rail_loss_factor": self.decay_rail_loss_factor}
         self.readout.value = readout_html(peaks, self._decay)
 
     # ------------------------------------------------------------------ the static layer

@@ -69,7 +69,7 @@ def make_controls() -> dict:
         "show_references": w.Checkbox(value=True, description="the paper's two fasteners (grey)",
                                       indent=False),
         "view": w.ToggleButtons(options=[("forces (Fig. 5)", "forces"),
-                                         ("decay rate, noise", "decay")],
+                                         ("decay rate", "decay")],
                                 value="forces", description="right panel",
                                 style={"description_width": "80px", "button_width": "125px"}),
     }

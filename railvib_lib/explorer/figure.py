@@ -76,6 +76,7 @@ class ExplorerFigure:
         from matplotlib.backends.backend_agg import FigureCanvasAgg
         from matplotlib.figure import Figure
         from matplotlib.lines import Line2D
+        from matplotlib.patches import Patch
 
         from ..plotting import apply_style, frequency_axes
 
@@ -95,9 +96,9 @@ class ExplorerFigure:
                     self.references[panel, fastener, q] = ax.plot(f, nan, linestyle=ls, **grey)[0]
         left.axhline(1.0, color="0.5", linewidth=0.8)
         frequency_axes(left, "force transmissibility (–)", fmin=f[0], fmax=f[-1],
-                       title="through the pad, into the structure (Fig. 2)")
+                       title="force transmissibility (Fig. 2)\nthrough the pad and into the infrastructure")
         frequency_axes(right, "force for 1 µm roughness (N)", fmin=f[0], fmax=f[-1],
-                       title="roughness moving under a standing wheel (Fig. 5)")
+                       title="forces for a 1 µm roughness (Fig. 5)\nmoving under a standing wheel")
         left.set_ylim(1e-3, 20)
         right.set_ylim(1e-2, 3e3)
         for ax in (left, right):
@@ -124,15 +125,19 @@ class ExplorerFigure:
 
         rail_pad, super_elastic = Line2D([], [], **grey), Line2D([], [], linestyle="--", **grey)
         # one legend below the panels, where no curve runs, for each choice of the right panel;
-        # its columns fill top to bottom
-        common = [(rail_pad, "paper's rail pad"), (super_elastic, "paper's super-elastic"),
-                  (handle("two_mass_estimate"), "two-mass, upper (undamped)"),
-                  (handle("pad"), "to the pad"), (handle("infrastructure"), "to the infrastructure $T_F$"),
-                  (handle("pad_estimate"), r"$\sqrt{k_p/m_r}/2\pi$")]
-        last = (handle("mass_spring_estimate"), r"$\sqrt{k_b/\rho_l}/2\pi$")
-        entries = {"forces": [*common, (handle("wheel_rail"), "wheel/rail force"),
-                              (handle("transmitted"), "force into the infrastructure"), last],
-                   "decay": [*common, (handle("pad"), "this track's decay rate"), last]}
+        # its columns fill top to bottom: the left panel's curves, the right panel's, the estimates
+        left_curves = [(handle("pad"), "left: to the pad"),
+                       (handle("infrastructure"), "left: to the infrastructure $T_F$"),
+                       (rail_pad, "grey: the paper's rail pad, same curves")]
+        estimates = [(handle("pad_estimate"), r"left: $\sqrt{k_p/m_r}/2\pi$"),
+                     (handle("two_mass_estimate"), "left: two-mass, upper (undamped)"),
+                     (handle("mass_spring_estimate"), r"left: $\sqrt{k_b/\rho_l}/2\pi$")]
+        entries = {"forces": [*left_curves, (handle("wheel_rail"), "right: wheel/rail force"),
+                              (handle("transmitted"), "right: force into the infrastructure"),
+                              (super_elastic, "grey dashed: the paper's super-elastic"), *estimates],
+                   "decay": [*left_curves, (handle("pad"), "right: this track's decay rate"),
+                             (Patch(color="0.93"), "right: the rail-noise bands"),
+                             (super_elastic, "grey dashed: the paper's super-elastic"), *estimates]}
         self.legends = {"forces": fig.legend(*zip(*entries["forces"]), loc="outside lower center",
                                              ncol=3, **_BOX)}
         fig.draw_without_rendering()  # the constrained layout, once ...
@@ -143,7 +148,7 @@ class ExplorerFigure:
         _, lower, upper = third_octave_bands(*noise_bands)
         decay.axvspan(lower[0], upper[-1], color="0.93", zorder=-1)
         frequency_axes(decay, "track decay rate (dB/m)", fmin=decay_f[0], fmax=decay_f[-1],
-                       title=rf"track decay (EN 15461), rail $\eta_r$ = {rail_loss_factor:g}")
+                       title=f"track decay rate (EN 15461)\nrail loss factor {rail_loss_factor:g}")
         decay.set_ylim(0.05, 50)
         decay.title.set_fontsize(9.5)
         _plain_axes(decay, [100, 200, 500, 1000, 2000])  # (5,000, the edge, would be cut off)

@@ -102,10 +102,15 @@ function render({ model, el }) {
       const style = geometry.styles[m.name], panel = geometry.panels[style.panel];
       if (!(m.x > 0 && m.y > 0)) continue;
       const t = transform(panel);
+      ctx.save();  // clipped to its panel, as matplotlib clips it
+      ctx.beginPath();
+      ctx.rect(panel.left, panel.top, panel.right - panel.left, panel.bottom - panel.top);
+      ctx.clip();
       ctx.fillStyle = m.colour;
       ctx.beginPath();
       ctx.arc(t.x(m.x), t.y(m.y), 4.9, 0, 2 * Math.PI);
       ctx.fill();
+      ctx.restore();
     }
     el.dataset.frame = String(frame.count);
     el.dataset.drawMs = (performance.now() - start).toFixed(2);  // read by the benchmark

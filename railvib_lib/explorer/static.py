@@ -13,7 +13,7 @@ from .figure import _plain_axes
 __all__ = ["static_figure", "as_image"]
 
 #: The plain figure's size, inches.
-STATIC_SIZE = (8.2, 4.8)
+STATIC_SIZE = (8.2, 5.4)
 
 
 def _track(rail, kp, mass, kb, eta, name="") -> Track:
@@ -79,18 +79,21 @@ def static_figure(pads=(100e6, 20e6), support="booted_sleeper", f=None, wheel=PA
         ax1.axvline(p["two_mass_estimate"], color="0.3", linestyle="-.", linewidth=1.0,
                     label="two-mass, upper (undamped)" if i == 0 else None)
     frequency_axes(ax1, "force transmissibility (–)", fmin=f[0], fmax=f[-1],
-                   title=f"through the pad and into the structure (Fig. 2), {preset['label']}")
+                   title=f"force transmissibility (Fig. 2), {preset['label']}\nthrough the pad and into the infrastructure")
     frequency_axes(ax2, "force for 1 µm roughness (N)", fmin=f[0], fmax=f[-1],
-                   title="roughness moving under a standing wheel (Fig. 5)")
+                   title="forces for a 1 µm roughness (Fig. 5)\nmoving under a standing wheel")
     ax1.set_ylim(1e-3, 20)
     ax2.set_ylim(1e-2, 3e3)
     for ax in (ax1, ax2):
         _plain_axes(ax, [t for t in (1, 2, 5, 10, 20, 50, 100, 200, 500) if f[0] <= t <= f[-1]])
     handles, labels = ax1.get_legend_handles_labels()
     order = sorted(range(len(labels)), key=lambda j: labels[j].startswith(("$", "two")))
-    below = dict(loc="upper center", bbox_to_anchor=(0.5, -0.17), ncol=2, fontsize=7)
-    ax1.legend([handles[j] for j in order], [labels[j] for j in order], **below)  # estimates last
-    ax2.legend(**below)
+    right = ax2.get_legend_handles_labels()
+    # one legend below the panels, where no curve runs: the left panel's entries (estimates last),
+    # then the right panel's
+    fig.legend([*(handles[j] for j in order), *right[0]],
+               [*(f"left: {labels[j]}" for j in order), *(f"right: {x}" for x in right[1])],
+               loc="outside lower center", ncol=2, fontsize=7.5, frameon=True, edgecolor="0.85")
     return fig
 
 

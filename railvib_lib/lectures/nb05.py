@@ -56,24 +56,32 @@ def show(fig):
 def readout(explorer):
     """Print the explorer's readout as text, so that its numbers are stored with the notebook.
 
+    The same rows as the widget's readout (its labels in plain text): the controls, the peaks
+    with their estimates, and the rail-noise change and decay rate.
+
     Parameters
     ----------
     explorer : railvib_lib.explorer.Explorer
-        The live explorer; its controls (k_p and k_b in MN/m^2, rho_l in kg/m) and its
-        :meth:`~railvib_lib.explorer.Explorer.peak_frequencies` (Hz) are printed.
+        The live explorer; its controls (k_p and k_b in MN/m^2, rho_l in kg/m), its
+        :meth:`~railvib_lib.explorer.Explorer.peak_frequencies` (Hz) and its
+        :meth:`~railvib_lib.explorer.Explorer.decay_numbers` are printed.
     """
-    p, ctl = explorer.peak_frequencies(), explorer.controls
+    p, ctl, d = explorer.peak_frequencies(), explorer.controls, explorer.decay_numbers()
     print(f"k_p = {ctl['pad_stiffness'].value:.1f} MN/m², {ctl['support'].value}: "
           f"rho_l = {ctl['mass'].value:.0f} kg/m, "
           f"k_b = {ctl['bearing_stiffness'].value:.1f} MN/m², eta = {ctl['loss_factor'].value:.2f}")
     print(f"  pad-force peak {p['pad']:6.1f} Hz | two-mass (upper) {p['two_mass_estimate']:6.1f} Hz"
-          f" | sqrt(k_p/m_r)/2pi {p['pad_estimate']:6.1f} Hz")
+          f" | sleeper held still sqrt(k_p/m_r)/2pi {p['pad_estimate']:6.1f} Hz")
     if abs(p["pad_highest"] / p["pad"] - 1) > 0.01:  # the lower mode's peak is the higher one
         print(f"  (highest |F_pad/F| at {p['pad_highest']:.1f} Hz: the lower mode, "
               f"two-mass (lower) {p['two_mass_lower']:.1f} Hz)")
     print(f"  T_F peak       {p['infrastructure']:6.1f} Hz | two-mass (lower) "
           f"{p['two_mass_lower']:6.1f} Hz | "
-          f"sqrt(k_b/rho_l)/2pi {p['mass_spring_estimate']:6.1f} Hz")
+          f"sleeper alone sqrt(k_b/rho_l)/2pi {p['mass_spring_estimate']:6.1f} Hz")
+    wheel = f"{p['wheel_rail']:6.1f} Hz" if np.isfinite(p["wheel_rail"]) else "none above 30 Hz"
+    print(f"  wheel/rail peak {wheel}")
+    print(f"  rail noise change {round(d['noise_change'], 1) + 0.0:+.1f} dB (vs the paper's rail pad, "
+          f"ISO 3095 roughness) | track decay at 500 Hz {d['tdr_500']:.2f} dB/m")
 
 
 def booted(kp, mass=None, eta=_ETA, support="booted_sleeper", rail=CHN60) -> Track:
