@@ -18,6 +18,49 @@ import urllib.request
 from pathlib import Path
 
 CHROMIUM = "/usr/bin/chromium"
+#: The new explorer's canvas (railvib_lib/explorer/live_curves.js) and the old ipympl one (commit 9014ab5).
+CANVAS = ".railvib-curves canvas"
+OLD_CANVAS = ".jupyter-matplotlib-canvas-div canvas"
+#: matplotlib's C0 and C3, the live curves' colours
+BLUE, RED = (0x1F, 0x77, 0xB4), (0xD6, 0x27, 0x28)
+#: JavaScript: ``(args) => [blue, red]``, the opaque pixels within 60 (sum of |channel
+#: differences|) of C0 and of C3 on the canvas ``args.selector``, inside ``args.box`` (CSS px:
+#: left, top, right, bottom; times devicePixelRatio) or on the whole canvas; null if no canvas.
+CURVE_PIXELS = """(args) => {
+  const c = document.querySelector(args.selector);
+  if (!c || !c.width || !c.height) return null;
+  const k = window.devicePixelRatio || 1, b = args.box;
+  const x0 = b ? Math.max(0, Math.floor(b[0] * k)) : 0, y0 = b ? Math.max(0, Math.floor(b[1] * k)) : 0;
+  const x1 = b ? Math.min(c.width, Math.ceil(b[2] * k)) : c.width;
+  const y1 = b ? Math.min(c.height, Math.ceil(b[3] * k)) : c.height;
+  const d = c.getContext('2d').getImageData(x0, y0, x1 - x0, y1 - y0).data;
+  let blue = 0, red = 0;
+  for (let i = 0; i < d.length; i += 4) {
+    if (d[i + 3] < 200) continue;
+    const r = d[i], g = d[i + 1], bl = d[i + 2];
+    if (Math.abs(r - 31) + Math.abs(g - 119) + Math.abs(bl - 180) < 60) blue++;
+    else if (Math.abs(r - 214) + Math.abs(g - 39) + Math.abs(bl - 40) < 60) red++;
+  }
+  return [blue, red];
+}"""
+
+
+def first_curves_script(selector: str, box=None, least: int = 200) -> str:
+    """An init script (``page.add_init_script``): ``window.__firstCurves`` becomes the time, in ms
+    since the navigation started, of the first animation frame on which the canvas ``selector``
+    has at least ``least`` pixels of C0 blue and ``least`` of C3 red (inside ``box``, as
+    :data:`CURVE_PIXELS`); null until then."""
+    return """(() => {
+  const count = %s;
+  const args = %s;
+  window.__firstCurves = null;
+  const frame = () => {
+    const n = count(args);
+    if (n && n[0] >= %d && n[1] >= %d) { window.__firstCurves = performance.now(); return; }
+    requestAnimationFrame(frame);
+  };
+  requestAnimationFrame(frame);
+})();""" % (CURVE_PIXELS, json.dumps({"selector": selector, "box": box}), least, least)
 CHROMIUM_ARGS = [
     "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
     "--disable-background-networking", "--disable-component-update", "--disable-sync",
@@ -50,13 +93,16 @@ def wait_for_http(url: str, proc: subprocess.Popen, log: Path, timeout: float = 
     raise RuntimeError(f"server did not answer {url} in {timeout} s:\n{log.read_text()[-3000:]}")
 
 
-def start_server(cmd, workdir: Path, name: str, render_all_cells: bool = True):
+def start_server(cmd, workdir: Path, name: str, render_all_cells: bool = True, env=None):
     """Start a server in workdir/nb with its own, empty JupyterLab settings and runtime folders.
 
     ``render_all_cells``: JupyterLab 4 leaves cells far off screen out of the page (its default
-    "windowing"); tests that look for text anywhere in a notebook turn that off.
+    "windowing"); tests that look for text anywhere in a notebook turn that off. ``env``: extra
+    environment variables for the server and its kernels (a value None removes the variable).
     """
-    env = dict(os.environ)
+    extra = dict(env or {})
+    env = {k: v for k, v in os.environ.items() if k not in extra or extra[k] is not None}
+    env.update({k: v for k, v in extra.items() if v is not None})
     settings = workdir / "lab-settings"
     (settings / "@jupyterlab" / "apputils-extension").mkdir(parents=True, exist_ok=True)
     (settings / "@jupyterlab" / "notebook-extension").mkdir(parents=True, exist_ok=True)
@@ -83,28 +129,33 @@ def stop(proc: subprocess.Popen) -> None:
 
 
 @contextlib.contextmanager
-def jupyterlab(workdir: Path, notebook: str, render_all_cells: bool = True):
-    """JupyterLab serving workdir/nb; yields (page url of the notebook, server log)."""
+def jupyterlab(workdir: Path, notebook: str, render_all_cells: bool = True, env=None,
+               with_process: bool = False):
+    """JupyterLab serving workdir/nb; yields (page url of the notebook, server log), and the
+    server's process too with ``with_process``. ``env`` as :func:`start_server`."""
     port = free_port()
     proc, log = start_server(
         [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={port}", "--ServerApp.ip=127.0.0.1",
          f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.", "--LabApp.news_url=",
          "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate", "--allow-root"], workdir, "jupyterlab",
-        render_all_cells)
+        render_all_cells, env)
     try:
         wait_for_http(f"http://127.0.0.1:{port}/api/status?token={TOKEN}", proc, log)
-        yield f"http://127.0.0.1:{port}/lab/tree/{notebook}?token={TOKEN}", log
+        url = f"http://127.0.0.1:{port}/lab/tree/{notebook}?token={TOKEN}"
+        yield (url, log, proc) if with_process else (url, log)
     finally:
         stop(proc)
 
 
 @contextlib.contextmanager
-def voila(workdir: Path, notebook: str, args=()):
-    """Voila serving workdir/nb/notebook (any extra command-line args); yields (page url, server log, process)."""
+def voila(workdir: Path, notebook: str, args=(), env=None):
+    """Voila serving workdir/nb/notebook (any extra command-line args); yields (page url, server log, process).
+
+    ``env`` as :func:`start_server`."""
     port = free_port()
     proc, log = start_server(
         [sys.executable, "-m", "voila", "--no-browser", f"--port={port}", "--Voila.ip=127.0.0.1", *args, notebook],
-        workdir, "voila")
+        workdir, "voila", env=env)
     try:
         wait_for_http(f"tcp:{port}", proc, log, timeout=180)
         yield f"http://127.0.0.1:{port}/", log, proc
@@ -170,3 +221,28 @@ def kernel_processes(server: subprocess.Popen) -> list:
         except psutil.Error:
             pass
     return out
+
+
+def kernel_eval(server: subprocess.Popen, expression: str, timeout: float = 60.0) -> str:
+    """Evaluate an expression in the kernel a server started (its only one) and return its repr.
+
+    A second client on the kernel's connection file (the ``-f`` argument of its command line),
+    as ``jupyter console --existing`` would be: the page's own outputs are not touched.
+    """
+    from jupyter_client import BlockingKernelClient
+
+    kernels = kernel_processes(server)
+    assert len(kernels) == 1, f"{len(kernels)} kernels running"
+    cmd = kernels[0].cmdline()
+    client = BlockingKernelClient(connection_file=cmd[cmd.index("-f") + 1])
+    client.load_connection_file()
+    client.start_channels()
+    try:
+        client.wait_for_ready(timeout=timeout)
+        reply = client.execute_interactive("", silent=True, user_expressions={"out": expression},
+                                           timeout=timeout)
+        out = reply["content"]["user_expressions"]["out"]
+        assert out["status"] == "ok", out
+        return out["data"]["text/plain"]
+    finally:
+        client.stop_channels()

@@ -2,35 +2,43 @@
 
 Each test copies a notebook to a temporary folder, starts a server on a free localhost port and
 runs it: notebook 05 in JupyterLab, the lecture page (``notebooks/app/pad_stiffness_explorer.ipynb``)
-in Voila. The explorer tests check that the widgets render (and no "Error displaying widget"), type
-a pad stiffness of 20 MN/m^2 into the slider's readout, check that the peak readout moves to the
-frequency the library computes on a fine grid (with the two-mass estimate beside it), drag the
-handle, and save screenshots in the test's temporary folder. Others check what a lecturer meets:
-the arrow keys' step, the readout's width at 1,280 px with the file browser open, saving and
-reopening with a fresh kernel, and a Voila page without exercises that frees its kernel when
-closed. Chromium comes from Debian (``.ci/run`` installs it); the servers and the browser are in
-``tests/browser.py``.
+in Voila. The explorer draws its live curves in the browser, on the canvas of an anywidget
+(``.railvib-curves canvas``, ``railvib_lib/explorer/live_curves.js``). The explorer tests check
+that the widgets render (and no "Error displaying widget"), type a pad stiffness of 20 MN/m^2 into
+the slider's readout, check that the peak readout moves to the frequency the library computes on
+a fine grid (with the two-mass estimate beside it), drag the handle, and save screenshots in the
+test's temporary folder. Others check what a lecturer meets: the arrow keys' step, the readout's
+width and the figure's at 1,280 px with the file browser open, saving and reopening with the
+kernel shut down (the curves drawn from the saved widget state: with no kernel running, an expected
+failure while JupyterLab's widget manager needs a kernel to restore saved widgets, then with a
+fresh kernel that has run nothing), the lecture page's live curves within 5 s of the request, the
+canvas's dots where matplotlib would put them, and a Voila page without exercises that frees its
+kernel when closed. Chromium comes from Debian (``.ci/run`` installs it); the servers and the
+browser are in ``tests/browser.py``.
 """
 
 from __future__ import annotations
 
+import base64
 import json
 import re
 import shutil
 import time
+import urllib.request
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import railvib_lib as rv
-from browser import (chromium, jupyterlab, kernel_processes, lab_menu, open_in_lab, screenshot_on_failure,
-                     voila)
+from browser import (BLUE, CANVAS, CURVE_PIXELS, RED, TOKEN, chromium, first_curves_script, jupyterlab,
+                     kernel_eval, kernel_processes, lab_menu, open_in_lab, screenshot_on_failure, voila)
 
 NOTEBOOKS = Path(__file__).parent.parent / "notebooks"
 NOTEBOOK = NOTEBOOKS / "05_pad_stiffness_explorer.ipynb"
 APP = NOTEBOOKS / "app" / "pad_stiffness_explorer.ipynb"
 PEAK = re.compile(r"pad-force peak\s*([0-9.]+)\s*Hz")
+TF_PEAK = re.compile(r"T_F peak\s*([0-9.]+)\s*Hz")
 TWO_MASS = re.compile(r"two-mass \(upper\) = ([0-9.]+)\s*Hz")
 #: printed by the last exercise's check cell of the committed notebook (every answer is None)
 LAST_OUTPUT = "Exercise 05.4: not answered yet"
@@ -57,9 +65,26 @@ def browser(tmp_path):
         yield context
 
 
-def read_peak(page) -> float:
+def geometry() -> dict:
+    """The live curves' geometry (panel boxes, CSS px; log limits), as the kernel sends it."""
+    from railvib_lib.explorer import Explorer
+
+    return Explorer().view.geometry
+
+
+def panel_box(panel: int = 0) -> list:
+    p = geometry()["panels"][panel]
+    return [p["left"], p["top"], p["right"], p["bottom"]]
+
+
+def curve_pixels(page, box=None) -> list:
+    """[blue, red]: the canvas's pixels of the live curves' colours (C0, C3), inside box (CSS px)."""
+    return page.evaluate(CURVE_PIXELS, {"selector": CANVAS, "box": box})
+
+
+def read_peak(page, pattern=PEAK) -> float:
     text = page.locator(".widget-html-content", has_text="pad-force peak").first.inner_text()
-    match = PEAK.search(text)
+    match = pattern.search(text)
     assert match, text
     return float(match.group(1))
 
@@ -83,10 +108,10 @@ def set_pad_stiffness(page, value: float) -> None:
 
 def check_explorer(page, shots: Path, prefix: str) -> None:
     page.locator(".widget-html-content", has_text="pad-force peak").first.wait_for(timeout=180_000)
-    page.locator(".jupyter-matplotlib canvas").first.wait_for(timeout=60_000)
+    page.locator(CANVAS).first.wait_for(timeout=60_000)
     page.wait_for_timeout(1500)
     assert "Error displaying widget" not in page.content()
-    page.locator(".jupyter-matplotlib").first.scroll_into_view_if_needed()
+    page.locator(".railvib-curves").first.scroll_into_view_if_needed()
     page.screenshot(path=str(shots / f"{prefix}_before.png"))
     before = read_peak(page)
     assert abs(before - expected_pad_peak(100.0)) < 0.5  # the notebook leaves the pad at 100 MN/m^2
@@ -99,13 +124,14 @@ def check_explorer(page, shots: Path, prefix: str) -> None:
     assert abs(read_peak(page) - target) < 0.5, (read_peak(page), target)
     # the readout's two-mass estimate sits beside the peak (within 0.5 %)
     assert abs(read_two_mass(page) / target - 1) < 0.005, (read_two_mass(page), target)
-    page.wait_for_timeout(1500)  # let ipympl repaint the canvas
+    page.wait_for_timeout(1500)  # let the canvas draw
     assert "Error displaying widget" not in page.content()
-    page.locator(".jupyter-matplotlib").first.scroll_into_view_if_needed()
+    page.locator(".railvib-curves").first.scroll_into_view_if_needed()
     page.screenshot(path=str(shots / f"{prefix}_after.png"))
 
     # and drag the slider's handle with the mouse: the peak follows the new value
     slider = page.locator(".widget-slider", has_text="pad k_p").first
+    slider.scroll_into_view_if_needed()  # (the figure, 420 px and its legend, may have scrolled it away)
     box = slider.locator(".noUi-handle").first.bounding_box()
     x, y = box["x"] + box["width"] / 2, box["y"] + box["height"] / 2
     page.mouse.move(x, y)
@@ -120,6 +146,7 @@ def check_explorer(page, shots: Path, prefix: str) -> None:
     assert value > 25.0, value  # the handle moved towards stiffer pads
     assert abs(read_peak(page) - expected_pad_peak(value)) < 0.5, (value, read_peak(page))
     page.wait_for_timeout(1500)
+    page.locator(".railvib-curves").first.scroll_into_view_if_needed()
     page.screenshot(path=str(shots / f"{prefix}_dragged.png"))
 
 
@@ -144,7 +171,7 @@ READOUT_LINES = """() => {
 }"""
 
 FIGURE_FITS = """() => {
-  const c = document.querySelector('.jupyter-matplotlib-canvas-div canvas');
+  const c = document.querySelector('.railvib-curves canvas');
   const out = c.closest('.jp-OutputArea-output');
   return [c.getBoundingClientRect().right, out.getBoundingClientRect().right, c.width];
 }"""
@@ -168,11 +195,67 @@ def test_explorer_in_jupyterlab(workdir, browser):
     assert (workdir / "jupyterlab_after.png").stat().st_size > 10_000
 
 
-def test_saved_notebook_reopens_with_its_figure(workdir, browser):
-    """Open (not trusted: the fallback picture), Run All, save, shut the kernel down, reopen:
-    the explorer shows its saved state and picture, not "Error displaying widget"."""
+def saved_explorer_model(nb: dict) -> dict:
+    """The saved notebook's widget state of the explorer's live curves (the anywidget model)."""
+    state = nb["metadata"]["widgets"]["application/vnd.jupyter.widget-state+json"]["state"]
+    explorer_out = next(o for c in nb["cells"] if "explorer = Explorer()" in "".join(c["source"])
+                        for o in c["outputs"] if "application/vnd.jupyter.widget-view+json" in o["data"])
+    assert explorer_out["data"]["application/vnd.jupyter.widget-view+json"]["model_id"] in state
+    curves = [m for m in state.values() if m["model_module"] == "anywidget" and "geometry" in m["state"]]
+    assert len(curves) == 1, [m["model_name"] for m in state.values()]
+    return curves[0]
+
+
+def open_without_kernel(page, base: str, name: str) -> None:
+    """A new JupyterLab page (its workspace reset), then the file browser's Open With > Notebook (no kernel)."""
+    page.goto(f"{base}/lab?reset&token={TOKEN}", timeout=120_000)
+    item = page.locator(".jp-DirListing-item", has_text=name).first
+    item.wait_for(timeout=120_000)
+    item.click(button="right")
+    page.locator(".lm-Menu-itemLabel", has_text="Open With").first.click()
+    page.locator(".lm-Menu-itemLabel", has_text="Notebook (no kernel)").first.click()
+    page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
+
+
+def running_kernels(base: str) -> list:
+    with urllib.request.urlopen(f"{base}/api/kernels?token={TOKEN}", timeout=10) as r:
+        return json.loads(r.read())
+
+
+#: why a notebook opened with no kernel shows "Loading widget..." (checked in jupyterlab_widgets 3.0.17)
+NO_KERNEL_REASON = (
+    "JupyterLab's widget manager (jupyterlab_widgets 3.0.17) restores a notebook's saved widget state only "
+    "with a kernel: WidgetManager.restoreWidgets() calls _loadFromKernel(), which throws 'Kernel not set', "
+    "before _loadFromNotebook(), so a notebook opened with no kernel shows 'Loading widget...' "
+    "(jupyter-widgets/ipywidgets#3773, #3970)")
+
+
+def wait_for_curves(page, box, timeout=30.0) -> list:
+    """Scroll the explorer's canvas into view and wait until it shows the live curves, blue and
+    red, inside box; returns the last [blue, red] count ([0, 0] if there is no canvas)."""
+    drawn, deadline = [0, 0], time.time() + timeout
+    while time.time() < deadline and min(drawn) < 300:
+        canvas = page.locator(CANVAS)
+        if canvas.count():
+            canvas.first.scroll_into_view_if_needed()
+            drawn = curve_pixels(page, box) or [0, 0]
+        page.wait_for_timeout(500)
+    return drawn
+
+
+def test_saved_notebook_reopens_with_its_curves(workdir, browser):
+    """Open (not trusted: the fallback picture), Run All, save, shut the kernel down: the saved
+    widget state holds the live curves (the anywidget model, its ydata buffer). Reopened with no
+    kernel running ("Open With > Notebook (no kernel)"), then with a fresh kernel that has run
+    nothing, the explorer's canvas shows the curves drawn from that saved state, not "Error
+    displaying widget". The first is an expected failure (xfail) while JupyterLab's widget manager
+    needs a kernel to restore saved widgets: NO_KERNEL_REASON."""
+    from railvib_lib.explorer import curves
+
     saved = workdir / "nb" / NOTEBOOK.name
-    with jupyterlab(workdir, NOTEBOOK.name) as (url, log):
+    box = panel_box(0)
+    with jupyterlab(workdir, NOTEBOOK.name, with_process=True) as (url, log, server):
+        base = url.split("/lab/")[0]
         page = browser.new_page()
         with screenshot_on_failure(page, workdir / "reopen_failure.png", log):
             open_in_lab(page, url)
@@ -184,7 +267,7 @@ def test_saved_notebook_reopens_with_its_figure(workdir, browser):
 
             page.locator(".jp-Notebook").first.click()
             lab_menu(page, "Run", "Run All Cells")
-            page.locator(".jupyter-matplotlib-canvas-div canvas").first.wait_for(timeout=240_000)
+            page.locator(CANVAS).first.wait_for(timeout=240_000)
             page.get_by_text(LAST_OUTPUT).first.wait_for(state="attached", timeout=240_000)
             page.locator(".jp-StatusBar-Widget", has_text="Idle").first.wait_for(timeout=120_000)
             page.wait_for_timeout(2000)
@@ -193,36 +276,44 @@ def test_saved_notebook_reopens_with_its_figure(workdir, browser):
             deadline = time.time() + 60
             while time.time() < deadline and saved.stat().st_mtime == before:
                 page.wait_for_timeout(250)
-            nb = json.loads(saved.read_text())
-            state = nb["metadata"]["widgets"]["application/vnd.jupyter.widget-state+json"]["state"]
-            explorer_out = next(o for c in nb["cells"] if "explorer = Explorer()" in "".join(c["source"])
-                                for o in c["outputs"] if "application/vnd.jupyter.widget-view+json" in o["data"])
-            assert explorer_out["data"]["application/vnd.jupyter.widget-view+json"]["model_id"] in state
-            canvases = [m for m in state.values() if m["model_name"] == "MPLCanvasModel"]
-            assert canvases and all(m["state"].get("_data_url", "").startswith("data:image/png") for m in canvases)
+            model = saved_explorer_model(json.loads(saved.read_text()))
+            buffers = {tuple(b["path"]): b for b in model.get("buffers", [])}
+            assert ("ydata",) in buffers, list(buffers)
+            ydata = np.frombuffer(base64.b64decode(buffers["ydata",]["data"]), dtype=np.float32)
+            # the notebook leaves the pad at 100 MN/m^2: the first curve is its pad force
+            pad = curves(rv.paper_track("booted_sleeper", "rail_pad"))["pad"]
+            assert ydata.size > pad.size and np.allclose(ydata[:pad.size], pad, rtol=1e-5)
+            assert model["state"]["frame"]["series"][0]["name"] == "pad"
             lab_menu(page, "Kernel", "Shut Down Kernel")
             page.locator(".jp-StatusBar-Widget", has_text="No Kernel").first.wait_for(timeout=60_000)
             page.close()
+        deadline = time.time() + 30
+        while time.time() < deadline and running_kernels(base):
+            time.sleep(0.5)
+        assert running_kernels(base) == []
 
-        page = browser.new_page()  # reopen: JupyterLab starts a fresh kernel
+        page = browser.new_page()  # reopen, and start no kernel
+        with screenshot_on_failure(page, workdir / "reopened_no_kernel_failure.png", log):
+            open_without_kernel(page, base, NOTEBOOK.name)
+            page.locator(".jp-CodeCell", has_text="explorer = Explorer()").first.scroll_into_view_if_needed()
+            without_kernel = wait_for_curves(page, box, timeout=20)
+            page.screenshot(path=str(workdir / "reopened_no_kernel.png"))
+            assert "Error displaying widget" not in page.content()
+            assert page.locator(".jp-StatusBar-Widget", has_text="No Kernel").count() >= 1
+            assert running_kernels(base) == []
+            page.close()
+
+        page = browser.new_page()  # reopen: JupyterLab starts a fresh kernel, which runs nothing
         with screenshot_on_failure(page, workdir / "reopened_failure.png", log):
             open_in_lab(page, url)
-            canvas = page.locator(".jupyter-matplotlib-canvas-div canvas").first
-            canvas.wait_for(timeout=60_000)
-            canvas.scroll_into_view_if_needed()
-            assert "Error displaying widget" not in page.content()
-            drawn, deadline = [0, 0], time.time() + 30
-            while time.time() < deadline and drawn[1] <= 5000:  # the saved picture loads, then draws
-                page.wait_for_timeout(500)
-                drawn = page.evaluate("""() => {
-              const c = document.querySelector('.jupyter-matplotlib-canvas-div canvas');
-              const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-              let n = 0; for (let i = 0; i < d.length; i += 4) if (d[i] < 128 && d[i + 3] > 0) n++;
-              return [c.width, n];
-                }""")
-            assert "Error displaying widget" not in page.content()
-            assert drawn[0] > 500 and drawn[1] > 5000, drawn  # the saved picture: axes, text, curves
+            drawn = wait_for_curves(page, box)
             page.screenshot(path=str(workdir / "reopened.png"))
+            assert "Error displaying widget" not in page.content()
+            assert min(drawn) >= 300, drawn  # the live curves, blue and red, in the left panel
+            # drawn from the saved state: the fresh kernel holds no explorer
+            assert kernel_eval(server, "'explorer' in get_ipython().user_ns") == "False"
+    if min(without_kernel) < 300:
+        pytest.xfail(f"{NO_KERNEL_REASON}; curve pixels with no kernel: {without_kernel}")
 
 
 def test_explorer_in_voila(workdir, browser):
@@ -265,7 +356,7 @@ def test_voila_page_is_the_lecture_page_and_frees_its_kernel(workdir, browser):
         page = browser.new_page()
         page.goto(url, timeout=180_000)
         with screenshot_on_failure(page, workdir / "voila_page_failure.png", log):
-            page.locator(".jupyter-matplotlib-canvas-div canvas").first.wait_for(timeout=180_000)
+            page.locator(CANVAS).first.wait_for(timeout=180_000)
             page.locator(".widget-html-content", has_text="pad-force peak").first.wait_for(timeout=60_000)
             text = page.inner_text("body")
             assert "What to show" in text and "Move the pad stiffness" in text
@@ -277,3 +368,81 @@ def test_voila_page_is_the_lecture_page_and_frees_its_kernel(workdir, browser):
             while time.time() < deadline and kernel_processes(server):
                 time.sleep(1)
             assert not kernel_processes(server), "the closed page's kernel is still running"
+
+
+def test_voila_shows_the_live_curves_within_5_s(workdir, browser):
+    """From page.goto to the first drawn frame with the live curves (blue and red pixels in the
+    left panel): at most 5.0 s, kernel start included, with this machine's layer cache warm."""
+    from railvib_lib.explorer import Explorer
+
+    Explorer().snapshot()  # the static layer and the snapshot in this machine's cache, as after a first lecture
+    box = panel_box(0)
+    with voila(workdir, APP.name) as (url, log, _server):
+        page = browser.new_page()
+        page.add_init_script(first_curves_script(CANVAS, box))
+        with screenshot_on_failure(page, workdir / "voila_start_failure.png", log):
+            start = time.monotonic()
+            page.goto(url, timeout=180_000)
+            page.wait_for_function("() => window.__firstCurves !== null", timeout=60_000, polling=100)
+            waited = time.monotonic() - start
+            first = page.evaluate("() => window.__firstCurves") / 1000  # s since the navigation started
+            page.screenshot(path=str(workdir / "voila_start.png"))
+            print(f"live curves drawn {first:.2f} s after the request ({waited:.2f} s measured from Python)")
+            assert first <= 5.0, first
+            assert min(curve_pixels(page, box)) >= 200
+
+
+def canvas_pixel(page, x: float, y: float) -> list:
+    """The canvas's RGBA at CSS px (x, y) from its top left (times devicePixelRatio)."""
+    return page.evaluate("""([selector, x, y]) => {
+  const c = document.querySelector(selector), k = window.devicePixelRatio || 1;
+  return [...c.getContext('2d').getImageData(Math.round(x * k), Math.round(y * k), 1, 1).data];
+}""", [CANVAS, x, y])
+
+
+def near(rgba, colour, tolerance=90) -> bool:
+    return rgba[3] > 200 and sum(abs(a - b) for a, b in zip(rgba[:3], colour)) < tolerance
+
+
+def test_canvas_draws_where_matplotlib_would(workdir, browser):
+    """At 20 MN/m^2 the canvas's pad-peak dot (C0) and T_F-peak dot (C3) sit at the pixels
+    matplotlib's own transforms give for the readout's peaks on the explorer's figure."""
+    from railvib_lib.explorer import Explorer
+
+    explorer = Explorer()
+    fig, ax = explorer.figure, explorer.figure.axes[0]  # the left panel, Fig. 2
+    g = explorer.view.geometry["panels"][0]
+    track = rv.Track(rv.CHN60, rv.Layer(20e6, 0.25), 300.0, rv.Layer(25e6, 0.25))
+
+    def pixel(x, y):
+        """matplotlib's pixel of (x, y) in the left panel, CSS px from the figure's top left."""
+        px, py = ax.transData.transform((x, y))
+        # the geometry the browser draws with gives the same pixel
+        gx = g["left"] + (g["right"] - g["left"]) * np.log10(x / g["xlim"][0]) / np.log10(g["xlim"][1] / g["xlim"][0])
+        gy = g["bottom"] - (g["bottom"] - g["top"]) * np.log10(y / g["ylim"][0]) / np.log10(g["ylim"][1] / g["ylim"][0])
+        assert abs(gx - px) < 0.5 and abs(gy - (fig.bbox.height - py)) < 0.5, ((gx, gy), (px, py))
+        return px, fig.bbox.height - py
+
+    with voila(workdir, APP.name) as (url, log, _server):
+        page = browser.new_page()
+        page.goto(url, timeout=180_000)
+        with screenshot_on_failure(page, workdir / "where_failure.png", log):
+            page.locator(CANVAS).first.wait_for(timeout=180_000)
+            page.locator(".widget-html-content", has_text="pad-force peak").first.wait_for(timeout=60_000)
+            set_pad_stiffness(page, 20.0)
+            target = expected_pad_peak(20.0)
+            deadline = time.time() + 30
+            while time.time() < deadline and abs(read_peak(page) - target) > 0.5:
+                page.wait_for_timeout(250)
+            page.wait_for_timeout(1000)
+            page.locator(".railvib-curves").first.scroll_into_view_if_needed()
+            page.screenshot(path=str(workdir / "where.png"))
+            pad_peak, tf_peak = read_peak(page), read_peak(page, TF_PEAK)
+            for peak, values, colour in ((pad_peak, rv.pad_force_transmissibility, BLUE),
+                                         (tf_peak, rv.force_transmissibility, RED)):
+                x, y = pixel(peak, float(values(track, peak)))
+                # the dot's centre, and 3 px below it (inside the dot of radius 4.9 px, under the curve)
+                for dy in (0.0, 3.0):
+                    rgba = canvas_pixel(page, x, y + dy)
+                    print(f"peak {peak} Hz: canvas pixel ({x:.1f}, {y + dy:.1f}) = {rgba}")
+                    assert near(rgba, colour), (peak, x, y + dy, rgba, colour)
