@@ -18,7 +18,9 @@ path, ``.railvib-curves canvas`` for the new) with the one before the press: the
 time to the first animation frame whose pixels differ. The readout's latency (its text changed)
 is measured the same way. Playwright counts the bytes that went over the page's websockets (both
 directions) per key press. For the new path the canvas's own draw time (``dataset.drawMs``) is
-printed too. In Voila it also times the page request to the live curves drawn: an init script's
+printed too, and how many presses it drew from the frames the kernel had sent ahead (the pad
+slider's next values, ``LiveCurves.show_ahead``: the browser draws them the moment the slider gets
+there, then the kernel's own frame follows with the same numbers); the rest wait for the kernel. In Voila it also times the page request to the live curves drawn: an init script's
 ``requestAnimationFrame`` loop finds the first frame on which the canvas shows the live curves
 (at least 200 pixels of C0 blue and 200 of C3 red: for the new path inside the left panel, so the
 static layer's legend does not count; for the old path anywhere, since ipympl's first picture is
@@ -87,15 +89,22 @@ PROBE = r"""
     const el = canvas().closest('.railvib-curves');
     return el && el.dataset.drawMs ? parseFloat(el.dataset.drawMs) : null;
   };
+  const predicted = () => {  // presses drawn from the frames sent ahead (new path only)
+    const el = canvas().closest('.railvib-curves');
+    return el ? Number(el.dataset.predicted || 0) : 0;
+  };
   document.addEventListener('keydown', (ev) => {
     if (!['ArrowLeft', 'ArrowRight', 'PageUp', 'PageDown'].includes(ev.key)) return;
     const t0 = performance.now();
     const pixels0 = checksum(), text0 = readout();
-    const rec = {pixels: null, readout: null, draw: null};
+    const predicted0 = predicted();
+    const rec = {pixels: null, readout: null, draw: null, ahead: null};
     state.busy = true;
     const frame = () => {
       const dt = performance.now() - t0;
-      if (rec.pixels === null && checksum() !== pixels0) { rec.pixels = dt; rec.draw = drawMs(); }
+      if (rec.pixels === null && checksum() !== pixels0) {
+        rec.pixels = dt; rec.draw = drawMs(); rec.ahead = predicted() > predicted0 ? 1 : 0;
+      }
       if (rec.readout === null && readout() !== text0) rec.readout = dt;
       if ((rec.pixels === null || rec.readout === null) && dt < 5000) requestAnimationFrame(frame);
       else { state.results.push(rec); state.busy = false; }
@@ -164,6 +173,7 @@ class Run:
             return np.array([r[key] if r[key] is not None else np.nan for r in results], dtype=float)
 
         return {"pixels": column("pixels"), "readout": column("readout"), "draw": column("draw"),
+                "ahead": column("ahead"),
                 "sizes": np.array(self.sizes, dtype=float), "values": np.array(self.values)}
 
     def check_library(self, old_source: Path | None) -> str:
@@ -202,6 +212,8 @@ def report(run: Run, r: dict, where: str) -> None:
     print(f"  key press -> changed readout:       {fmt(r['readout'])}")
     if np.isfinite(r["draw"]).any():
         print(f"  the canvas's own draw (drawMs):     {fmt(r['draw'])}")
+        ahead = r["ahead"][np.isfinite(r["ahead"])]
+        print(f"  drawn from the frames sent ahead:   {int(ahead.sum())} of {len(pixels)} presses")
     print(f"  websocket bytes per update: median {np.median(sizes):,.0f} "
           f"(min {sizes.min():,.0f}, max {sizes.max():,.0f})")
     if run.first_curves is not None:

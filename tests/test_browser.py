@@ -335,7 +335,14 @@ def test_arrow_keys_move_the_pad_by_a_visible_step(workdir, browser):
             slider.wait_for(timeout=180_000)
             readout = slider.locator(".widget-readout").first
             handle = slider.locator(".noUi-handle").first
+            state = """() => { const d = document.querySelector('.railvib-curves').dataset;
+                         return [Number(d.kernelFrame || 0), Number(d.ahead || -1),
+                                 Number(d.predicted || 0)]; }"""
             for key, low, high in (("ArrowLeft", 1.5, 3.0), ("ArrowRight", 1.5, 3.0), ("PageDown", 8.0, 13.0)):
+                # the kernel has answered the last change and sent the next values ahead
+                page.wait_for_function(f"() => {{ const s = ({state})(); return s[0] > 0 && s[0] === s[1]; }}",
+                                       timeout=30_000)
+                frame, _ahead, predicted = page.evaluate(state)
                 before = float(readout.inner_text())
                 peak = read_peak(page)
                 handle.focus()
@@ -346,6 +353,10 @@ def test_arrow_keys_move_the_pad_by_a_visible_step(workdir, browser):
                 after = float(readout.inner_text())
                 step = 100 * abs(after / before - 1)
                 assert low <= step <= high, (key, before, after)
+                # drawn from the frames sent ahead, before the kernel answered ...
+                assert page.evaluate(state)[2] == predicted + 1, (key, page.evaluate(state))
+                # ... and then by the kernel's own frame, with the same peak
+                page.wait_for_function(f"() => ({state})()[0] > {frame}", timeout=30_000)
                 assert abs(read_peak(page) - expected_pad_peak(after)) < 0.5  # the model followed
 
 

@@ -457,3 +457,36 @@ def test_random_slider_states_never_show_nan_and_markers_sit_on_their_curves(exp
                 assert np.isclose(marker["y"], np.interp(marker["x"], explorer.f, curve), rtol=1e-6)
     for name in ("pad_stiffness", "mass", "bearing_stiffness", "loss_factor"):
         c[name].value = {"pad_stiffness": 100.0, "mass": 300.0, "bearing_stiffness": 25.0, "loss_factor": 0.25}[name]
+
+
+def test_the_frames_sent_ahead_are_the_frames_the_kernel_then_sends(explorer):
+    """The browser draws a key press from the frames sent ahead (LiveCurves.show_ahead) before the
+    kernel answers; each must be what the kernel sends when the slider gets there: the same
+    curves (to float16's precision), dots, estimate lines and readout."""
+    slider = explorer.controls["pad_stiffness"]
+    slider.value = 50.0
+    ahead = explorer.view.ahead
+    data = np.frombuffer(explorer.view.ahead_ydata, dtype=np.float16).astype(float)
+    steps = sorted(round(np.log10(e["value"] / 50.0) / slider.step) for e in ahead["entries"])
+    assert steps == [-5, -1, 1, 5]  # one arrow key and Page Up/Down, both ways
+    assert ahead["frame"] == explorer.view.frame["count"]
+    for entry in ahead["entries"]:
+        slider.value = entry["value"]
+        assert slider.value == pytest.approx(entry["value"], rel=1e-12)  # on the slider's grid
+        offset = entry["offset"]
+        for s in entry["series"]:
+            sent = explorer.view.curve(s["name"])
+            n = explorer.f.size if s["grid"] == "grid_forces" else len(explorer.view.grid_decay) // 4
+            if sent is None:
+                assert not s["visible"]
+            else:
+                np.testing.assert_allclose(data[offset:offset + n], np.minimum(sent, 6e4), rtol=1e-3)
+            offset += n
+        for a, b in zip(entry["markers"], explorer.view.frame["markers"], strict=True):
+            assert a["name"] == b["name"] and a["colour"] == b["colour"]
+            assert (a["x"], a["y"]) == pytest.approx((b["x"], b["y"]), rel=1e-9)
+        assert [v["x"] for v in entry["vlines"]] == pytest.approx(
+            [v["x"] for v in explorer.view.frame["vlines"]])
+        assert entry["readout"] == explorer.readout.value
+        slider.value = 50.0
+    slider.value = 100.0

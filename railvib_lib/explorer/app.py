@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import base64
+import dataclasses
+import math
 
 import numpy as np
 
@@ -99,6 +101,7 @@ class Explorer:
         self.readout = w.HTML()
         self.view = LiveCurves()
         self.view.set_grids(self.f, DECAY_FREQUENCIES)
+        self.view.link_controls(self.controls, self.readout)
         for name, control in self.controls.items():
             handler = {"support": self._on_support}.get(name, self._on_change)
             control.observe(handler, names="value")
@@ -211,32 +214,58 @@ class Explorer:
                                    f"{show(change['new'])} refused: {exc}</p>")
 
     def _update(self):
-        track = self.track()
-        c = curves(track, self.f, self.wheel)
-        peaks = self._peaks = track_peaks(track, self.f, self.wheel, curves_=c)
-        forces = self.controls["view"].value == "forces"
-        damped = with_rail_damping(track, self.decay_rail_loss_factor)
-        decay = None if forces else track_decay_rate(damped, DECAY_FREQUENCIES)
-        self._state = (c, peaks, decay)
+        c, peaks, decay, series, markers, vlines = self._frame(self.track())
+        self._peaks, self._state = peaks, (c, peaks, decay)
         self._show_layer()
         if self._figure is not None:
             self._sync_figure()
+        self.view.show(series, markers, vlines)  # first: the browser draws while the kernel goes on
+        self._decay = self._decay_numbers(self.track())
+        self.readout.value = readout_html(peaks, self._decay)
+        self._send_ahead()
+
+    def _frame(self, track):
+        """The curves, dots and estimate lines of one track, as the browser draws them."""
+        c = curves(track, self.f, self.wheel)
+        peaks = track_peaks(track, self.f, self.wheel, curves_=c)
+        forces = self.controls["view"].value == "forces"
+        decay = None if forces else track_decay_rate(
+            with_rail_damping(track, self.decay_rail_loss_factor), DECAY_FREQUENCIES)
         markers = [(n, peaks[n], np.interp(peaks[n], self.f, c[n]), _MARKERS[n])
                    for n in _MARKERS if forces or n != "wheel_rail"]
-        # the curves first: the browser draws them while the kernel works out the readout
-        self.view.show([*((n, "forces", c[n] if forces or n in ("pad", "infrastructure") else None)
-                          for n in _LIVE), ("decay", "decay", decay)],
-                       markers, [(n, peaks[n]) for n in _ESTIMATES])
+        series = [*((n, "forces", c[n] if forces or n in ("pad", "infrastructure") else None)
+                    for n in _LIVE), ("decay", "decay", decay)]
+        return c, peaks, decay, series, markers, [(n, peaks[n]) for n in _ESTIMATES]
+
+    def _decay_numbers(self, track) -> dict:
         support = self.controls["support"].value
         if support not in self._noise_reference:
             ref = with_rail_damping(paper_track(support, "rail_pad", rail=self.rail),
                                     self.decay_rail_loss_factor)
             self._noise_reference[support] = rail_noise_level(ref, self.wheel)
-        self._decay = {"tdr_500": float(track_decay_rate(damped, 500.0)),
-                       "noise_change": rail_noise_level(damped, self.wheel)
-                       - self._noise_reference[support],
-                       "rail_loss_factor": self.decay_rail_loss_factor}
-        self.readout.value = readout_html(peaks, self._decay)
+        damped = with_rail_damping(track, self.decay_rail_loss_factor)
+        return {"tdr_500": float(track_decay_rate(damped, 500.0)),
+                "noise_change": rail_noise_level(damped, self.wheel) - self._noise_reference[support],
+                "rail_loss_factor": self.decay_rail_loss_factor}
+
+    def _send_ahead(self):
+        """The frames of the pad slider's next values (one arrow key, Page Up/Down), sent ahead,
+        so that the browser draws a key press at once (:meth:`LiveCurves.show_ahead`)."""
+        slider = self.controls["pad_stiffness"]
+        exponent, entries = math.log10(slider.value), []
+        for steps in (-1, 1, -5, 5):
+            e = exponent + steps * slider.step
+            if not slider.min - 1e-9 <= e <= slider.max + 1e-9:
+                continue
+            value = 10 ** e
+            track = dataclasses.replace(self.track(), pad=Layer(value * 1e6, self.track().pad.loss_factor))
+            try:
+                _c, peaks, _d, series, markers, vlines = self._frame(track)
+                html = readout_html(peaks, self._decay_numbers(track))
+            except ValueError:
+                continue
+            entries.append((value, series, markers, vlines, html))
+        self.view.show_ahead(entries)
 
     # ------------------------------------------------------------------ the static layer
     def _key(self) -> tuple:

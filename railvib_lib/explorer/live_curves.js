@@ -11,14 +11,26 @@ function f32(view) {
   return new Float32Array(view.buffer.slice(view.byteOffset, view.byteOffset + view.byteLength));
 }
 
-function render({ model, el }) {
+function f16(view) {  // IEEE half precision, as numpy's float16
+  if (!view || view.byteLength === 0) return new Float32Array(0);
+  const h = new Uint16Array(view.buffer.slice(view.byteOffset, view.byteOffset + view.byteLength));
+  const out = new Float32Array(h.length);
+  for (let i = 0; i < h.length; i++) {
+    const sign = h[i] & 0x8000 ? -1 : 1, e = (h[i] >> 10) & 0x1f, m = h[i] & 0x3ff;
+    out[i] = e === 0 ? sign * m * 2 ** -24
+      : e === 31 ? (m ? NaN : sign * Infinity) : sign * (1 + m / 1024) * 2 ** (e - 15);
+  }
+  return out;
+}
+
+function render({ model, el, host }) {
   el.classList.add("railvib-curves");
   const canvas = document.createElement("canvas");
   canvas.setAttribute("aria-label", "the explorer's curves");
   canvas.style.display = "block";
   el.appendChild(canvas);
   const ctx = canvas.getContext("2d");
-  let background = null, backgroundView = null, queued = false;
+  let background = null, backgroundView = null, queued = false, drawn = 0;
   const grids = {};
 
   function grid(name) {
@@ -47,9 +59,14 @@ function render({ model, el }) {
 
   function draw() {
     queued = false;
+    const frame = model.get("frame");
+    paint(frame, f32(model.get("ydata")), 0);
+    if (frame) el.dataset.kernelFrame = String(frame.count);  // read by the tests
+  }
+
+  function paint(frame, y, offset) {  // one frame: its curves from y[offset...], dots, lines
     const start = performance.now();
     const geometry = model.get("geometry");
-    const frame = model.get("frame");
     if (!geometry || !geometry.panels || !frame || !frame.series) return;
     const ratio = window.devicePixelRatio || 1;
     const width = Math.round(geometry.width), height = Math.round(geometry.height);
@@ -62,8 +79,6 @@ function render({ model, el }) {
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     ctx.clearRect(0, 0, width, height);
     if (background) ctx.drawImage(background, 0, 0, width, height);
-    const y = f32(model.get("ydata"));
-    let offset = 0;
     for (const s of frame.series) {  // the curves, in the order of the buffer
       const style = geometry.styles[s.name], panel = geometry.panels[style.panel];
       const x = grid(s.grid), n = x.length;
@@ -112,7 +127,8 @@ function render({ model, el }) {
       ctx.fill();
       ctx.restore();
     }
-    el.dataset.frame = String(frame.count);
+    drawn += 1;
+    el.dataset.frame = String(drawn);
     el.dataset.drawMs = (performance.now() - start).toFixed(2);  // read by the benchmark
   }
 
@@ -129,13 +145,53 @@ function render({ model, el }) {
     if (view === backgroundView) { background = bitmap; schedule(); }
   }
 
+  // The pad slider's next values, drawn before the kernel answers (LiveCurves.show_ahead):
+  // the kernel sends them after each frame; a key press that lands on one draws it at once.
+  let aheadData = null, aheadView = null, validFrom = 0, readout = null;
+  function decodeAhead() {  // once per message, before the key press that needs it
+    if (aheadView !== model.get("ahead_ydata")) {
+      aheadView = model.get("ahead_ydata");
+      aheadData = f16(aheadView);
+    }
+    const ahead = model.get("ahead");
+    if (ahead) el.dataset.ahead = String(ahead.frame);  // read by the tests
+  }
+  function predict(value) {
+    const ahead = model.get("ahead");
+    if (!ahead || !ahead.entries || ahead.frame < validFrom) return;
+    const hit = ahead.entries.find((e) => Math.abs(e.value / value - 1) < 1e-6);
+    if (!hit) return;
+    decodeAhead();
+    paint(hit, aheadData, hit.offset);
+    el.dataset.predicted = String(Number(el.dataset.predicted || 0) + 1);
+    if (readout && hit.readout) readout.set("value", hit.readout);  // shown now; the kernel's follows
+  }
+  const refs = model.get("controls") || {};
+  if (host && host.getModel) {
+    for (const [name, ref] of Object.entries(refs)) {
+      host.getModel(ref).then((control) => {
+        if (name === "readout") { readout = control; return; }
+        control.on("change:value", () => {
+          if (name === "pad_stiffness") predict(control.get("value"));
+          // another control moved: what was sent ahead no longer holds until the kernel answers
+          else validFrom = (model.get("frame").count || 0) + 1;
+        });
+      }).catch(() => {});  // a saved notebook without its controls: no prediction
+    }
+  }
+
   const events = ["change:ydata", "change:frame", "change:geometry"];
   model.on("change:background", loadBackground);
+  model.on("change:ahead_ydata", decodeAhead);
+  model.on("change:ahead", decodeAhead);
+  decodeAhead();
   for (const e of events) model.on(e, schedule);
   loadBackground();
   schedule();
   return () => {
     model.off("change:background", loadBackground);
+    model.off("change:ahead_ydata", decodeAhead);
+    model.off("change:ahead", decodeAhead);
     for (const e of events) model.off(e, schedule);
   };
 }
