@@ -70,6 +70,32 @@ from .decay import (
 
 __version__ = "0.1.0"
 
+#: Names of the moving-wheel and wheel-flat modules (beyond the paper). They need scipy, which
+#: the rest of the package does not import, so they load on first use: ``rv.impact_force``
+#: imports :mod:`railvib_lib.impact` then (a lecture page that never uses them starts faster).
+_LAZY = {
+    **dict.fromkeys(("PhaseSpeedMinimum", "phase_speed", "minimum_phase_speed",
+                     "moving_load_deflection", "dynamic_amplification",
+                     "moving_contact_receptance", "moving_interaction_force",
+                     "moving_transmitted_force", "moving_band_differences"), "moving"),
+    **dict.fromkeys(("DEFAULT_STATIC_LOAD", "hertz_constant", "causal_track", "impulse_response",
+                     "rail_impulse_response", "bearing_impulse_response", "contact_resonance",
+                     "flat_profile", "ImpactHistory", "contact_history", "impact_force",
+                     "peak_impact_force"), "impact"),
+}
+
+
+def __getattr__(name):
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY))
+
 __all__ = [
     "CHN60",
     "UIC60",
@@ -117,4 +143,5 @@ __all__ = [
     "track_decay_rate",
     "band_decay_rate",
     "rail_sound_power_change",
+    *_LAZY,
 ]
