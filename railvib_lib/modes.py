@@ -22,20 +22,27 @@ import math
 
 import numpy as np
 
+from ._validation import as_frequencies, check_count, real_array, show
 from .bands import roughness_band_levels, third_octave_bands
 from .decay import track_decay_rate
 from .parameters import Track
 from .track import force_ratios, rail_receptance
 from .wheel import PAPER_WHEEL, interaction_force
 
-__all__ = ["DEFAULT_FREQUENCIES", "DECAY_RAIL_LOSS_FACTOR", "NOISE_BANDS", "NOISE_SPEED",
+__all__ = ["frozen", "DEFAULT_FREQUENCIES", "DECAY_RAIL_LOSS_FACTOR", "NOISE_BANDS", "NOISE_SPEED",
            "two_mass_natural_frequencies", "two_mass_modes", "peak_frequency", "curves",
            "upper_mode_peak", "track_peaks", "with_rail_damping", "rail_noise_level",
            "rail_noise_power"]
 
-#: The explorer's frequency grid: 2,000 points from 1 to 600 Hz.
-DEFAULT_FREQUENCIES = np.linspace(1.0, 600.0, 2000)
-DEFAULT_FREQUENCIES.flags.writeable = False
+def frozen(values) -> np.ndarray:
+    """A read-only array that cannot be made writeable again (its memory is an immutable bytes
+    object, so ``setflags(write=True)`` raises, on it and on its ``.base``): for presets."""
+    values = np.ascontiguousarray(values, dtype=float)
+    return np.frombuffer(values.tobytes(), dtype=float).reshape(values.shape)
+
+
+#: The explorer's frequency grid: 2,000 points from 1 to 600 Hz (read-only).
+DEFAULT_FREQUENCIES = frozen(np.linspace(1.0, 600.0, 2000))
 #: The rail loss factor of the decay view and the rail-noise figure. The paper's rail has none,
 #: and then only the pad damps the rail's waves; a real rail's own damping is about 0.02.
 DECAY_RAIL_LOSS_FACTOR = 0.02
@@ -69,18 +76,30 @@ def two_mass_modes(track: Track) -> dict:
         ``"upper_shape"``: X_s/X_r of each mode (-): > 0 in the lower mode (rail and
         sleeper move together), < 0 in the upper (the sleeper moves against the rail).
         All NaN if the mass layer has no mass.
+
+    Raises
+    ------
+    ValueError
+        If the frequencies overflow (stiffnesses and masses far outside any track's).
     """
     kp, kb = float(track.pad.stiffness), float(track.bearing.stiffness)
     m_r, rho = float(track.rail.mass_per_length), float(track.mass)
     nan = float("nan")
     if not rho > 0 or not m_r > 0 or not kp > 0:
         return {"lower": nan, "upper": nan, "lower_shape": nan, "upper_shape": nan}
-    a = kp / m_r + (kp + kb) / rho
-    product = kp * kb / (m_r * rho)
-    upper2 = a / 2 + math.sqrt(max(a * a / 4 - product, 0.0))
-    lower2 = product / upper2
-    return {"lower": math.sqrt(lower2) / (2 * math.pi), "upper": math.sqrt(upper2) / (2 * math.pi),
-            "lower_shape": 1 - m_r * lower2 / kp, "upper_shape": 1 - m_r * upper2 / kp}
+    with np.errstate(all="ignore"):  # numpy scalars: overflow gives inf, caught below
+        a = np.float64(kp) / m_r + (np.float64(kp) + kb) / rho
+        product = np.float64(kp) / m_r * (kb / rho)
+        upper2 = a / 2 + np.sqrt(max(a * a / 4 - product, 0.0))
+        lower2 = product / upper2
+    if not (np.isfinite(upper2) and np.isfinite(lower2) and upper2 > 0):
+        raise ValueError(
+            "the two-mass frequencies are out of floating-point range for this track: "
+            f"k_p = {show(kp)} N/m^2, k_b = {show(kb)} N/m^2, rho_l = {show(rho)} kg/m, "
+            f"m_r = {show(m_r)} kg/m; use values nearer a real track's.")
+    return {"lower": float(np.sqrt(lower2) / (2 * math.pi)),
+            "upper": float(np.sqrt(upper2) / (2 * math.pi)),
+            "lower_shape": float(1 - m_r * lower2 / kp), "upper_shape": float(1 - m_r * upper2 / kp)}
 
 
 def two_mass_natural_frequencies(track: Track) -> tuple:
@@ -139,7 +158,7 @@ def curves(track: Track, f=None, wheel=PAPER_WHEEL) -> dict:
         ``"wheel_rail"`` the wheel/rail force (Eq. 17) and ``"transmitted"`` the force
         into the infrastructure, N, for a 1 um roughness (Fig. 5).
     """
-    f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
+    f = DEFAULT_FREQUENCIES if f is None else as_frequencies(f)
     pad, bearing = force_ratios(track, f)
     force = np.abs(interaction_force(track, wheel, f))
     return {"pad": np.abs(pad), "infrastructure": np.abs(bearing), "wheel_rail": force,
@@ -183,9 +202,13 @@ def upper_mode_peak(f, pad, track: Track) -> float:
         (a bearing much stiffer than the pad, where the pad's resonance is the lower mode,
         or an upper mode beyond the grid).
     """
+    f, pad = as_frequencies(f), real_array("pad", pad, what="|F_pad/F| on the frequencies")
+    if f.ndim != 1 or f.shape != pad.shape:
+        raise ValueError(f"f and pad must be 1-D arrays of one length (|F_pad/F| at each frequency); "
+                         f"got shapes {f.shape} and {pad.shape}.")
     lower, upper = two_mass_natural_frequencies(track)
     split = math.sqrt(lower * upper) if np.isfinite(lower) and np.isfinite(upper) else -math.inf
-    return _highest_resonance(np.asarray(f, dtype=float), np.asarray(pad, dtype=float), split)
+    return _highest_resonance(f, pad, split)
 
 
 def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dict:
@@ -218,7 +241,10 @@ def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dic
         (:func:`two_mass_natural_frequencies`); ``"mass_spring_estimate"``:
         sqrt(k_b/rho_l)/2pi, the sleeper or slab alone on its bearing.
     """
-    f = DEFAULT_FREQUENCIES if f is None else np.asarray(f, dtype=float)
+    f = DEFAULT_FREQUENCIES if f is None else as_frequencies(f)
+    if f.ndim != 1 or f.size < 3:
+        raise ValueError("f must be a 1-D grid of at least 3 frequencies in Hz (to find peaks on it); "
+                         f"got {f.size} of shape {f.shape}.")
     c = curves(track, f, wheel) if curves_ is None else curves_
     above = f > 30.0
     lower, upper = two_mass_natural_frequencies(track)
@@ -276,6 +302,8 @@ def rail_noise_level(track: Track, wheel=PAPER_WHEEL, bands=NOISE_BANDS, speed: 
     float
         dB (arbitrary reference).
     """
+    points = check_count("points", points, minimum=2, maximum=10_000,
+                         what="frequencies per band of the trapezoid rule")
     _, lower, upper = bands_ = third_octave_bands(*bands)
     fb = lower[:, None] * (upper / lower)[:, None] ** np.linspace(0.0, 1.0, points)[None, :]
     q = _rail_vibration_over_decay(track, wheel, fb.ravel()).reshape(fb.shape)
@@ -309,6 +337,8 @@ def rail_noise_power(track: Track, wheel=PAPER_WHEEL, bands=NOISE_BANDS, points:
     float
         m^2/s^2 per (dB/m), times Hz: a relative power.
     """
+    points = check_count("points", points, minimum=2, maximum=1_000_000,
+                         what="frequencies of the trapezoid rule")
     _, lower, upper = third_octave_bands(*bands)
     f = np.geomspace(lower[0], upper[-1], points)
     return float(np.trapezoid(_rail_vibration_over_decay(track, wheel, f), f))

@@ -490,3 +490,27 @@ def test_the_frames_sent_ahead_are_the_frames_the_kernel_then_sends(explorer):
         assert entry["readout"] == explorer.readout.value
         slider.value = 50.0
     slider.value = 100.0
+
+
+def test_a_support_that_is_not_a_preset_is_refused_and_the_explorer_keeps_working():
+    """issue 24, item 10: support = None used to raise a KeyError, then every slider change."""
+    e = Explorer()
+    e.controls["support"].value = None
+    assert e.controls["support"].value == "booted_sleeper"
+    assert "refused" in e.readout.value
+    e.controls["pad_stiffness"].value = 20.0
+    assert abs(e.peak_frequencies()["pad"] / 102.4 - 1) < 0.002
+    e.close()
+
+
+def test_close_frees_every_widget():
+    """issue 24, item 11: close() closes every widget of the explorer (their comms go), layouts
+    and styles included, so that nothing keeps them registered."""
+    from railvib_lib.explorer.app import _all_widgets
+
+    e = Explorer()
+    widgets = _all_widgets(e.widget)
+    assert len(widgets) > 20 and all(w.comm is not None for w in widgets)
+    assert e.view in widgets and all(c in widgets for c in e.controls.values())
+    e.close()
+    assert all(w.comm is None for w in widgets)

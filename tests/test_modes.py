@@ -88,3 +88,56 @@ def test_the_readout_names_its_roughness():
     e.controls["pad_stiffness"].value = 20.0
     assert "ISO 3095 limit roughness at 80 km/h" in e.readout.value
     assert "+2.3 dB" in e.readout.value
+
+
+# issue 24, item 10: the explorer's helpers validate as the library does
+@pytest.mark.parametrize("f", [np.ma.masked_array([1.0, 2.0, 3.0], mask=[0, 1, 0]), "100", True,
+                               __import__("decimal").Decimal("5")])
+def test_curves_refuse_what_the_library_refuses(f):
+    with pytest.raises(ValueError, match="frequency"):
+        modes.curves(rv.paper_track(), f)
+
+
+@pytest.mark.parametrize("points", [1, 0, 2.0, True, "16"])
+def test_the_noise_figures_refuse_a_bad_number_of_points(points):
+    track = modes.with_rail_damping(rv.paper_track())
+    with pytest.raises(ValueError, match="points"):
+        modes.rail_noise_power(track, points=points)
+    with pytest.raises(ValueError, match="points"):
+        modes.rail_noise_level(track, points=points)
+
+
+def test_the_peak_finders_refuse_grids_they_cannot_search():
+    with pytest.raises(ValueError, match="f must be a 1-D grid"):
+        modes.track_peaks(rv.paper_track(), [100.0, 200.0])
+    with pytest.raises(ValueError, match="one length"):
+        modes.upper_mode_peak([1.0, 2.0, 3.0], [1.0, 2.0], rv.paper_track())
+
+
+def test_the_presets_cannot_be_made_writeable_again():
+    """issue 24, item 11: setflags(write=True) on a preset, or on its base, raises."""
+    from railvib_lib.explorer import DECAY_FREQUENCIES
+
+    for preset in (modes.DEFAULT_FREQUENCIES, DECAY_FREQUENCIES):
+        for array in (preset, preset.base):
+            if isinstance(array, np.ndarray):
+                with pytest.raises(ValueError):
+                    array.setflags(write=True)
+        with pytest.raises(ValueError):
+            preset[0] = 0.0
+
+
+def test_extreme_tracks_give_finite_frequencies_or_a_value_error():
+    """issue 24, item 9: a mass of 1e300 used to overflow in the lambdified expression."""
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        heavy = rv.Track(rv.CHN60, rv.Layer(1e8, 0.25), 1e300, rv.Layer(2.5e7, 0.25))
+        lower, upper = modes.two_mass_natural_frequencies(heavy)
+        assert 0 < lower < 1e-100  # the sleeper barely moves ...
+        held = np.sqrt(1e8 / rv.CHN60.mass_per_length) / (2 * np.pi)
+        assert upper == pytest.approx(held, rel=1e-12)  # ... so the rail bounces on a held pad
+        extreme = rv.Track(rv.CHN60, rv.Layer(1e300, 0.25), 1e-300, rv.Layer(1e300, 0.25))
+        with pytest.raises(ValueError, match="out of floating-point range.*rho_l"):
+            modes.two_mass_natural_frequencies(extreme)

@@ -10,7 +10,7 @@ import numpy as np
 
 from .._validation import as_frequencies, check_non_negative, show
 from ..decay import track_decay_rate
-from ..modes import (DECAY_RAIL_LOSS_FACTOR, DEFAULT_FREQUENCIES, NOISE_BANDS, curves,
+from ..modes import (DECAY_RAIL_LOSS_FACTOR, DEFAULT_FREQUENCIES, NOISE_BANDS, curves, frozen,
                      rail_noise_level, track_peaks, with_rail_damping)
 from ..parameters import CHN60, FASTENERS, SUPPORTS, Layer, Track, paper_track
 from ..wheel import PAPER_WHEEL
@@ -21,8 +21,7 @@ from .readout import readout_html
 __all__ = ["Explorer", "DECAY_FREQUENCIES"]
 
 #: The decay view's frequencies: 300 points, 100-5,000 Hz (log), where rolling noise is radiated.
-DECAY_FREQUENCIES = np.geomspace(100.0, 5000.0, 300)
-DECAY_FREQUENCIES.flags.writeable = False
+DECAY_FREQUENCIES = frozen(np.geomspace(100.0, 5000.0, 300))
 _LIVE = ("pad", "infrastructure", "wheel_rail", "transmitted")
 #: the peaks' dots and their colours (matplotlib's C0 and C3)
 _MARKERS = {"pad": "#1f77b4", "infrastructure": "#d62728", "wheel_rail": "#1f77b4"}
@@ -185,7 +184,24 @@ class Explorer:
         return dict(self._decay)
 
     # ------------------------------------------------------------------ updates
+    def close(self) -> None:
+        """Close the explorer's widgets (their browser views go) and free its figure."""
+        for widget in _all_widgets(self.widget):  # containers, controls, readout, view, styles
+            widget.close()
+        if self._figure is not None:
+            self._figure.figure.clear()
+            self._figure = None
+
     def _on_support(self, change):
+        if change["new"] not in SUPPORTS:  # set from code to something that is not a preset
+            self._updating = True
+            try:
+                change["owner"].value = change["old"]
+            finally:
+                self._updating = False
+            self.readout.value += (f"<p style='color: #b00'>support = {show(change['new'])} refused: "
+                                   f"the supports are {', '.join(SUPPORTS)}.</p>")
+            return
         preset = SUPPORTS[change["new"]]
         self._updating = True
         try:
@@ -336,3 +352,15 @@ class Explorer:
             marker.set_data([peaks[name]], [np.interp(peaks[name], self.f, c[name])])
         for name in _ESTIMATES:
             live[name].set_xdata([peaks[name], peaks[name]])
+
+
+def _all_widgets(widget) -> list:
+    """A widget, its children, and their layouts and styles (widgets too), depth first."""
+    found = [widget]
+    for name in ("layout", "style"):
+        part = getattr(widget, name, None)
+        if part is not None and hasattr(part, "close"):
+            found.append(part)
+    for child in getattr(widget, "children", ()):
+        found += _all_widgets(child)
+    return found
