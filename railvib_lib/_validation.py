@@ -32,6 +32,13 @@ __all__ = [
 
 def show(value) -> str:
     """A value as a student would write it: ``-1.0``, ``nan``, ``[1.0, 2.0]``, ``'abc'``, ``None``."""
+    if isinstance(value, np.ma.MaskedArray):  # (np.ma.masked is one too: its [()] is itself)
+        return "a masked value" if value.ndim == 0 else f"a masked array of shape {value.shape}"
+    if isinstance(value, (Integral, np.integer)) and not isinstance(value, (bool, np.bool_)):
+        digits = str(abs(int(value)))
+        if len(digits) > 17:  # beyond floating point: 10**400 as 1.000e+400, not 401 digits
+            sign = "-" if int(value) < 0 else ""
+            return f"{sign}{digits[0]}.{digits[1:4]}e+{len(digits) - 1}"
     if isinstance(value, (bool, np.bool_)):
         return str(bool(value))
     if isinstance(value, (complex, np.complexfloating)):
@@ -62,9 +69,17 @@ def _unit_text(unit: str) -> str:
     return f" (in {unit})" if unit else ""
 
 
+def _as_float(value) -> float:
+    """float(value), or inf for a number too large for floating point (10**400)."""
+    try:
+        return float(value)
+    except OverflowError:
+        return math.inf if value > 0 else -math.inf
+
+
 def check_positive(name: str, value, unit: str = "") -> float:
     """Return ``value`` as a float, or raise if it is not a finite number > 0."""
-    if not is_real_number(value) or not math.isfinite(float(value)) or float(value) <= 0.0:
+    if not is_real_number(value) or not math.isfinite(_as_float(value)) or _as_float(value) <= 0.0:
         raise ValueError(
             f"{name} must be a finite number greater than zero{_unit_text(unit)}; got {name} = {show(value)}."
         )
@@ -73,7 +88,7 @@ def check_positive(name: str, value, unit: str = "") -> float:
 
 def check_non_negative(name: str, value, unit: str = "") -> float:
     """Return ``value`` as a float, or raise if it is not a finite number >= 0."""
-    if not is_real_number(value) or not math.isfinite(float(value)) or float(value) < 0.0:
+    if not is_real_number(value) or not math.isfinite(_as_float(value)) or _as_float(value) < 0.0:
         raise ValueError(
             f"{name} must be a finite number that is zero or positive{_unit_text(unit)}; "
             f"got {name} = {show(value)}."
@@ -117,7 +132,8 @@ def real_array(name: str, value, unit: str = "", what: str = "a number or a 1-D 
     except Exception as exc:  # ragged lists and the like
         raise ValueError(f"{name} must be {what}{_unit_text(unit)}; got {name} = {show(value)}.") from exc
     if arr.dtype.kind == "O" and arr.size and all(is_real_number(v) for v in arr.flat):
-        arr = arr.astype(float)  # e.g. fractions.Fraction: real numbers numpy keeps as objects
+        # e.g. fractions.Fraction, or 10**400: real numbers numpy keeps as objects
+        arr = np.array([_as_float(v) for v in arr.flat], dtype=float).reshape(arr.shape)
     if arr.dtype.kind not in "iuf":
         kind = {"b": "true/false values", "c": "complex numbers", "M": "dates", "m": "time spans",
                 "U": "text", "S": "text", "O": "objects"}.get(arr.dtype.kind, f"values of type {arr.dtype}")

@@ -38,15 +38,10 @@ __all__ = [
 
 
 def _read_only(values) -> np.ndarray:
-    """``values`` as a float array that cannot be changed.
-
-    The array is a view of a read-only array, so item assignment fails and even
-    ``setflags(write=True)`` is refused: a preset changed by mistake in one cell
-    must fail loudly, not change every later result of the session.
-    """
-    base = np.array(values, dtype=float)
-    base.flags.writeable = False
-    return base.view()
+    """A float array that cannot be changed, nor made writeable again: its memory is an
+    immutable bytes object, so ``setflags(write=True)`` fails on it and on its ``.base``."""
+    values = np.ascontiguousarray(values, dtype=float)
+    return np.frombuffer(values.tobytes(), dtype=float).reshape(values.shape)
 
 
 _MANTISSAS = (1.0, 1.25, 1.6, 2.0, 2.5, 3.15, 4.0, 5.0, 6.3, 8.0)

@@ -60,10 +60,10 @@ _MAX_POINTS = 1000
 
 
 def _read_only(values) -> np.ndarray:
-    """A float array that cannot be changed (a view of a read-only array: even setflags(write=True) fails)."""
-    base = np.array(values, dtype=float)
-    base.flags.writeable = False
-    return base.view()
+    """A float array that cannot be changed, nor made writeable again: its memory is an
+    immutable bytes object, so ``setflags(write=True)`` fails on it and on its ``.base``."""
+    values = np.ascontiguousarray(values, dtype=float)
+    return np.frombuffer(values.tobytes(), dtype=float).reshape(values.shape)
 
 
 #: The 29 measurement positions of EN 15461, in sleeper spans from the excitation

@@ -48,8 +48,9 @@ STYLE = {
 }
 
 #: Frequency grid of the paper's figures: 1-600 Hz, log-spaced, Hz.
-PAPER_FREQUENCIES = np.geomspace(1.0, 600.0, 1500)
-PAPER_FREQUENCIES.flags.writeable = False  # a preset: read-only, so no one changes it for the session
+# a preset: read-only (immutable memory: not even setflags(write=True) unlocks it), so no one
+# changes it for the session
+PAPER_FREQUENCIES = np.frombuffer(np.geomspace(1.0, 600.0, 1500).tobytes(), dtype=float)
 
 _FASTENER_STYLE = {"rail_pad": "-", "super_elastic": "--"}
 _QUANTITY_COLOUR = {"pad": "C0", "infrastructure": "C3"}

@@ -26,7 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ._validation import as_frequencies, check_finite_result, check_non_negative, check_positive, show
+from ._validation import (as_frequencies, check_finite_result, check_non_negative, check_positive,
+                          is_real_number, show)
 from .parameters import Track, _shaped
 from .track import _check_range, _check_track, _frequency_or, _rail, _rail_reasons, _ratios, _terms
 
@@ -255,7 +256,9 @@ def _roughness(roughness, f: np.ndarray) -> np.ndarray:
         raise ValueError("roughness must be plain numbers, not a masked array (its mask would be ignored); "
                          "pass roughness.filled(...) instead.")
     r = np.asarray(roughness)
-    if not np.issubdtype(r.dtype, np.number):
+    if r.dtype.kind == "O" and r.size and all(is_real_number(v) for v in r.flat):
+        r = r.astype(float)  # fractions.Fraction: a real number, as everywhere else
+    if not np.issubdtype(r.dtype, np.number) or r.dtype.kind == "b":
         raise ValueError(
             f"roughness must be a number or an array of numbers in m (complex amplitudes allowed); "
             f"got roughness = {show(roughness)}."
