@@ -621,6 +621,12 @@ def evaluate(name, track, f, wheel=None):
     numpy.ndarray of complex
         Shape of ``f``.
 
+    Raises
+    ------
+    ValueError
+        Where the closed form is not finite (0/0 at an undamped resonance, an overflow at an
+        absurd frequency): never a silent NaN.
+
     Notes
     -----
     The wavenumbers are the chain's :func:`root_choice`: k1 = -|lambda|^{1/4}
@@ -659,4 +665,14 @@ def evaluate(name, track, f, wheel=None):
                 out = fns[name](w, alpha, 1e-6, wheel.mass, m_b, k_s, c_s, wheel.contact_stiffness)
             else:
                 out = fns[name](*args)
-    return np.asarray(np.broadcast_to(out, f.shape), dtype=complex)
+    out = np.asarray(np.broadcast_to(out, f.shape), dtype=complex)
+    from ._validation import check_finite_result
+
+    # never a silent NaN: the chain's expression is 0/0 or overflows at an undamped resonance
+    # (where the library returns its limit) and at absurd frequencies (which it refuses)
+    return check_finite_result(
+        f"derivation.evaluate({name!r})", out, f,
+        "the chain's closed form is not a number there: it is 0/0 at an undamped resonance of the "
+        "track (the library's functions return the limit, e.g. 0 at the blocked resonance) or it "
+        "overflows at an absurd input (such as 1e300 Hz); give the layers a loss factor or move "
+        "the frequency")

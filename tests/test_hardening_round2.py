@@ -66,3 +66,24 @@ def test_a_preset_cannot_be_made_writeable_again(preset):
                 array.setflags(write=True)
     with pytest.raises(ValueError):
         preset[0] = 0.0
+
+
+UNDAMPED = rv.Track(rv.CHN60, rv.Layer(1e8), 300.0, rv.Layer(2.5e7))
+BLOCKED = np.sqrt((1e8 + 2.5e7) / 300.0) / (2 * np.pi)  # sqrt((k_p + k_b)/rho_l)/2pi, typed here
+
+
+@pytest.mark.parametrize("name", ["rail_receptance", "mass_receptance", "pad_force", "bearing_force",
+                                  "interaction_force"])
+def test_evaluate_never_returns_nan_silently(name):
+    """issue 24, item 7: derivation.evaluate gave NaN at 1e300 Hz and at the undamped blocked
+    resonance; now a ValueError that names the frequency, or a finite number."""
+    from railvib_lib import derivation
+
+    with pytest.raises(ValueError, match="not finite at f = 1e"):
+        derivation.evaluate(name, TRACK, 1e300, wheel=rv.PAPER_WHEEL)
+    try:
+        value = derivation.evaluate(name, UNDAMPED, [50.0, BLOCKED], wheel=rv.PAPER_WHEEL)
+    except ValueError as err:
+        assert "not finite" in str(err) and "resonance" in str(err)
+    else:
+        assert np.all(np.isfinite(value))
