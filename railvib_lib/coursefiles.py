@@ -111,6 +111,15 @@ def output_folder(parser, value) -> Path:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         parser.error(f"--out {value}: cannot create this folder ({exc.strerror or exc})")
+    import os
+    import tempfile
+
+    try:  # an existing folder may still refuse files (permissions, a read-only file system)
+        handle, probe = tempfile.mkstemp(dir=out, prefix=".railvib-write-test-")
+        os.close(handle)
+        os.remove(probe)
+    except OSError as exc:
+        parser.error(f"--out {value}: cannot write into this folder ({exc.strerror or exc})")
     return out
 
 
@@ -127,6 +136,10 @@ def command_line(argv, module: str, doc: str, out_help: str, write, written_what
         parser.add_argument(f"--{name.replace('_', '-')}", dest=name, action="store_true", help=help_)
     args = parser.parse_args(argv)
     out = output_folder(parser, args.out)
-    written = write(out, **{name: getattr(args, name) for name, _help in flags})
+    try:
+        written = write(out, **{name: getattr(args, name) for name, _help in flags})
+    except OSError as exc:  # e.g. the disk filled up, or a file in the folder is read-only
+        parser.error(f"--out {args.out}: cannot write the {written_what} there "
+                     f"({exc.strerror or exc}: {exc.filename or ''})")
     print(f"wrote {len(written)} {written_what} into {args.out}")
     return 0

@@ -47,8 +47,12 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     out = output_folder(ap, args.out)
     matplotlib.use("Agg")
-    for p in make_all(out):
-        print(p)
+    try:
+        for p in make_all(out):
+            print(p)
+    except OSError as exc:  # a file in the folder that cannot be replaced, a full disk
+        ap.error(f"--out {args.out}: cannot write the figures there ({exc.strerror or exc}: "
+                 f"{exc.filename or ''})")
     return 0
 
 

@@ -87,3 +87,34 @@ def test_evaluate_never_returns_nan_silently(name):
         assert "not finite" in str(err) and "resonance" in str(err)
     else:
         assert np.all(np.isfinite(value))
+
+
+def _refuse_files(*_args, **_kwargs):
+    raise PermissionError(13, "Permission denied")
+
+
+@pytest.mark.parametrize("module", ["export", "figures", "student"])
+def test_a_folder_that_refuses_files_is_one_line_and_status_2(module, tmp_path, monkeypatch, capsys):
+    """issue 24, item 6: an existing folder that cannot be written gave a PermissionError
+    traceback and status 1 (export, figures). The probe file is refused here as the OS would."""
+    import importlib
+    import tempfile
+
+    main = importlib.import_module(f"railvib_lib.{module}").main
+    monkeypatch.setattr(tempfile, "mkstemp", _refuse_files)
+    with pytest.raises(SystemExit) as exit_:
+        main(["--out", str(tmp_path / "out")])
+    assert exit_.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert "cannot write into this folder (Permission denied)" in err[-1]
+    assert not any("Traceback" in line for line in err)
+
+
+def test_a_file_that_cannot_be_written_midway_is_one_line_and_status_2(tmp_path, monkeypatch, capsys):
+    from railvib_lib import figures
+
+    monkeypatch.setattr(figures, "make_all", lambda out: _refuse_files())
+    with pytest.raises(SystemExit) as exit_:
+        figures.main(["--out", str(tmp_path)])
+    assert exit_.value.code == 2
+    assert "cannot write the figures there (Permission denied" in capsys.readouterr().err
