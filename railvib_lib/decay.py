@@ -66,6 +66,10 @@ def _read_only(values) -> np.ndarray:
     return np.frombuffer(values.tobytes(), dtype=float).reshape(values.shape)
 
 
+#: Frequencies x positions evaluated at once by the decay rate's EN sum (memory, not speed:
+#: about 90 B each in the transfer responses' intermediates, so some 40 MB a block).
+_BLOCK_VALUES = 2**19
+
 #: The 29 measurement positions of EN 15461, in sleeper spans from the excitation
 #: point: every quarter span up to 2.5 spans, then 3, 3.5, 4, 5, 6, 7, 8, 10, 12,
 #: 16, 20, 24, 30, 36, 42, 48, 54 and 66 spans. On a discrete track the excitation
@@ -350,9 +354,16 @@ def track_decay_rate(track, f, spacing=None, method: str = "en15461", positions=
         p = _check_positions(positions)
         if kind == "discrete":
             _check_length(track, p)
-        x2 = np.abs(_transfer(track, kind, f1, p * span, span, beam)) ** 2
-        with np.errstate(divide="ignore", invalid="ignore"):
-            tdr = _DB_E * x2[:, 0] / _en_sum(x2, _weights(p) * span)
+        weights = _weights(p) * span
+        tdr = np.empty(f1.shape)
+        # in blocks of frequencies: the transfer responses at every position take about 2.6 kB a
+        # frequency at the standard's 29 positions, so 10^7 frequencies at once would need 26 GB
+        block = max(1, _BLOCK_VALUES // p.size)
+        for start in range(0, f1.size, block):
+            part = slice(start, start + block)
+            x2 = np.abs(_transfer(track, kind, f1[part], p * span, span, beam)) ** 2
+            with np.errstate(divide="ignore", invalid="ignore"):
+                tdr[part] = _DB_E * x2[:, 0] / _en_sum(x2, weights)
     tdr = check_finite_result("the track decay rate", tdr, f1,
                               "the response at the load is zero or not finite there")
     return tdr.reshape(f.shape)[()]  # a numpy scalar for a scalar f, like the rest of the library
@@ -626,8 +637,8 @@ def rail_sound_power_change(track, reference, wheel, f=None, roughness=1e-6, *, 
         for trk, kind, name in zip((track, reference), kinds, names):
             if kind == "discrete":
                 _check_length(trk, p, name)
-    power = []
-    for trk, kind, span, name in zip((track, reference), kinds, spans, names):
+    def power_of(trk, kind, span, name, f1, rough):
+        """|v(0)|^2 / TDR of one track at the frequencies f1."""
         if method == "wavenumber":
             alpha = _point(trk, kind, f1, span, beam)
             tdr = _wave_decay(trk, kind, f1, beam, name)
@@ -646,7 +657,18 @@ def rail_sound_power_change(track, reference, wheel, f=None, roughness=1e-6, *, 
         check_finite_result(f"the decay of the {name}", spread, f1)
         force = _force(trk, kind, wheel, f1, rough, alpha, beam)
         with np.errstate(over="ignore"):
-            power.append((2.0 * np.pi * f1) ** 2 * np.abs(force) ** 2 * spread)  # |v(0)|^2 / TDR
+            return (2.0 * np.pi * f1) ** 2 * np.abs(force) ** 2 * spread  # |v(0)|^2 / TDR
+
+    # in blocks of frequencies, as the decay rate: 10^6 frequencies needed 3 GB at once
+    n_positions = 1 if method == "wavenumber" else p.size
+    block = max(1, _BLOCK_VALUES // n_positions)
+    per_frequency = np.ndim(rough) and np.size(rough) == f1.size
+    power = [np.empty(f1.shape), np.empty(f1.shape)]
+    for start in range(0, f1.size, block):
+        part = slice(start, start + block)
+        r = np.reshape(rough, -1)[part] if per_frequency else rough
+        for i, (trk, kind, span, name) in enumerate(zip((track, reference), kinds, spans, names)):
+            power[i][part] = power_of(trk, kind, span, name, f1[part], r)
     with np.errstate(divide="ignore", invalid="ignore"):
         if bands is not None:
             ratio = _band_mean(power[0].reshape(fb.shape), fb) / _band_mean(power[1].reshape(fb.shape), fb)

@@ -412,6 +412,26 @@ def _low_frequency_solve(rail, beam, w2, static, alpha, beta, xn, a, x1, idx, la
     return rxa - np.einsum("fxn,fn->fx", rxs, beta[:, None] * y) - rigid
 
 
+#: Memory for one block of the N x N solves (bytes): the chunk of frequencies shrinks to fit it.
+_SOLVE_BUDGET = 512 * 2**20
+#: Above this, even one frequency's N x N system is refused (bytes).
+_SOLVE_LIMIT = 2 * 2**30
+_BYTES_PER_ENTRY = 56  # a complex N x N system, its factorisation and the Green's matrix
+
+
+def _fit_chunk(chunk: int, n: int) -> int:
+    """The number of frequencies solved together: ``chunk``, or fewer to fit
+    :data:`_SOLVE_BUDGET`; a ValueError naming ``n_sleepers`` if one frequency alone is too big."""
+    per_frequency = _BYTES_PER_ENTRY * n * n
+    if per_frequency > _SOLVE_LIMIT:
+        raise ValueError(
+            f"n_sleepers = {n} is too many for this machine's memory: the track's {n} x {n} system "
+            f"takes about {per_frequency / 2**30:.1f} GB for each frequency (the limit is "
+            f"{_SOLVE_LIMIT / 2**30:.0f} GB). A few hundred sleepers are enough for a long track "
+            "(the decay rate's 66 spans need 135; the default is 241).")
+    return max(1, min(chunk, _SOLVE_BUDGET // per_frequency))
+
+
 def discrete_rail_receptance(track: DiscreteTrack, f, x=None, load_at=0.0, beam: str = "euler",
                              chunk: int = 32) -> np.ndarray:
     """Rail receptance of a discretely supported track, m/N (Green's-function superposition).
@@ -470,6 +490,7 @@ def discrete_rail_receptance(track: DiscreteTrack, f, x=None, load_at=0.0, beam:
     rail = track.rail
     xn = track.positions
     n = len(xn)
+    chunk = _fit_chunk(chunk, n)
     w2, kp, kb, alpha, beta = _support_terms(track, f1, name)
     if np.any((f1 == 0) & (beta == 0)):
         raise ValueError(
@@ -641,6 +662,7 @@ def discrete_transmitted_force(track: DiscreteTrack, f, load_at=0.0, beam: str =
     name = "the discrete transmitted force"
     rail, xn = track.rail, track.positions
     n = len(xn)
+    chunk = _fit_chunk(chunk, n)
     w2, kp, kb, alpha, beta = _support_terms(track, f1, name)
     out = np.empty(len(f1), dtype=complex)
     with np.errstate(all="ignore"):

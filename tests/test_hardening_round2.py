@@ -118,3 +118,57 @@ def test_a_file_that_cannot_be_written_midway_is_one_line_and_status_2(tmp_path,
         figures.main(["--out", str(tmp_path)])
     assert exit_.value.code == 2
     assert "cannot write the figures there (Permission denied" in capsys.readouterr().err
+
+
+# issue 24, item 3: memory
+def _peak_mb(code: str) -> float:
+    """Peak resident memory of a fresh Python running ``code`` (MB)."""
+    import subprocess
+    import sys
+
+    run = subprocess.run([sys.executable, "-c", "import resource\n" + code + "\nprint(resource.getrusage("
+                          "resource.RUSAGE_SELF).ru_maxrss / 1024)"], capture_output=True, text=True, check=True)
+    return float(run.stdout.split()[-1])
+
+
+def test_the_decay_rate_and_the_noise_change_work_in_blocks():
+    """10^6 frequencies took 2.6 GB (decay rate) and 3 GB (rail sound power change); now about 100 MB.
+    Each result against the same computed in pieces of 1,000 (independent of the block size)."""
+    setup = ("import numpy as np, railvib_lib as rv, dataclasses\n"
+             "tr = dataclasses.replace(rv.paper_track(), rail=dataclasses.replace(rv.CHN60, loss_factor=0.02))\n"
+             "soft = rv.paper_track('booted_sleeper', 'super_elastic')\n"
+             "f = np.linspace(1.0, 5000.0, 400_000)\n")
+    base = _peak_mb(setup)
+    assert _peak_mb(setup + "rv.track_decay_rate(tr, f)") - base < 250
+    assert _peak_mb(setup + "rv.rail_sound_power_change(tr, soft, rv.PAPER_WHEEL, f)") - base < 250
+    import dataclasses
+
+    tr = dataclasses.replace(rv.paper_track(), rail=dataclasses.replace(rv.CHN60, loss_factor=0.02))
+    soft = rv.paper_track("booted_sleeper", "super_elastic")
+    f = np.linspace(1.0, 5000.0, 40_000)
+    pieces = np.concatenate([rv.track_decay_rate(tr, f[i:i + 1000]) for i in range(0, f.size, 1000)])
+    np.testing.assert_allclose(rv.track_decay_rate(tr, f), pieces, rtol=1e-12)
+    change = np.concatenate([rv.rail_sound_power_change(tr, soft, rv.PAPER_WHEEL, f[i:i + 1000])
+                             for i in range(0, f.size, 1000)])
+    np.testing.assert_allclose(rv.rail_sound_power_change(tr, soft, rv.PAPER_WHEEL, f), change, rtol=1e-12)
+
+
+def test_a_discrete_track_too_long_for_memory_is_refused_by_name():
+    """10,001 sleepers needed about 5.6 GB a frequency (180 GB at the default chunk): a raw
+    MemoryError. Now a ValueError naming n_sleepers, before any large array is made."""
+    long = rv.DiscreteTrack(rv.CHN60, rv.Layer(1e8 * 0.6, 0.25), 180.0, rv.Layer(2.5e7 * 0.6, 0.25), 0.6,
+                            n_sleepers=10_001)
+    for fn in (rv.discrete_rail_receptance, rv.discrete_transmitted_force):
+        with pytest.raises(ValueError, match="n_sleepers = 10001 is too many"):
+            fn(long, [100.0, 200.0])
+
+
+def test_the_chunk_shrinks_to_fit_and_gives_the_same_answer():
+    from railvib_lib import discrete
+
+    assert discrete._fit_chunk(32, 241) == 32
+    assert discrete._fit_chunk(32, 3001) < 32
+    track = rv.DiscreteTrack(rv.CHN60, rv.Layer(6e7, 0.25), 180.0, rv.Layer(1.5e7, 0.25), 0.6, n_sleepers=61)
+    f = np.linspace(50.0, 500.0, 9)
+    np.testing.assert_allclose(rv.discrete_rail_receptance(track, f, chunk=1),
+                               rv.discrete_rail_receptance(track, f, chunk=32), rtol=1e-12)
