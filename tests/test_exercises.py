@@ -22,7 +22,7 @@ def verdict(capsys, key, answer):
 
 
 def test_every_teaching_notebook_has_four_graded_exercises():
-    for nn in ("01", "02", "03", "04", "05", "06", "07", "08"):
+    for nn in ("01", "02", "03", "04", "05", "06", "07", "08", "09"):
         mine = [e for k, e in EXERCISES.items() if k.startswith(nn + ".")]
         assert len(mine) >= 4, f"notebook {nn} has {len(mine)} exercises"
         levels = {e.level for e in mine}
@@ -30,7 +30,7 @@ def test_every_teaching_notebook_has_four_graded_exercises():
         kinds = {e.kind for e in mine}
         if nn in ("01", "02", "03", "04"):
             assert "derivation" in kinds, f"notebook {nn} has no derivation exercise"
-        if nn in ("03", "04", "05", "06", "07", "08"):
+        if nn in ("03", "04", "05", "06", "07", "08", "09"):
             assert "design" in kinds, f"notebook {nn} has no design exercise"
 
 
@@ -186,7 +186,7 @@ def test_the_check_modules_hold_no_answer():
     """The modules the student edition ships define no solution and no expected value."""
     import inspect
 
-    for nn in ("01", "02", "03", "04", "05", "06", "07", "08"):
+    for nn in ("01", "02", "03", "04", "05", "06", "07", "08", "09"):
         source = inspect.getsource(__import__(f"railvib_lib.exercises._nb{nn}", fromlist=["x"]))
         assert not re.search(r"\b(solution|expected|wrong)\s*=", source), nn
         assert "provide(" not in source

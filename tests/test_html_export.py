@@ -89,7 +89,7 @@ def test_export_folds_solutions(exported):
 
 def test_export_has_a_page_for_every_companion_with_its_link_back(exported):
     companions = _companions()
-    assert len(companions) == 8
+    assert len(companions) == 9
     for path in companions:
         page = (exported.lecturer / "checks" / (path.stem + ".html")).read_text(encoding="utf-8")
         lecture = path.stem.removesuffix("_checks")

@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).parent.parent / "notebooks"
-LECTURES = sorted(ROOT.glob("0[1-8]_*.ipynb"))
+LECTURES = sorted(ROOT.glob("0[1-9]_*.ipynb"))
 COMPANIONS = sorted((ROOT / "checks").glob("*.ipynb"))
 ALL = sorted(p for p in ROOT.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
 
@@ -42,8 +42,8 @@ def companion_of(lecture):
     return ROOT / "checks" / f"{lecture.stem}_checks.ipynb"
 
 
-def test_there_are_eight_lectures():
-    assert [p.name[:2] for p in LECTURES] == [f"0{n}" for n in range(1, 9)]
+def test_there_are_nine_lectures():
+    assert [p.name[:2] for p in LECTURES] == [f"0{n}" for n in range(1, 10)]
 
 
 @pytest.mark.parametrize("path", LECTURES, ids=lambda p: p.name)

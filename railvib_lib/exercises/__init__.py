@@ -15,7 +15,7 @@ from importlib import import_module
 
 from ._core import EXERCISES, KINDS, LEVELS, Exercise, check, exercise, register
 
-for _nn in ("01", "02", "03", "04", "05", "06", "07", "08"):
+for _nn in ("01", "02", "03", "04", "05", "06", "07", "08", "09"):
     try:
         import_module(f"{__name__}._nb{_nn}")
     except ModuleNotFoundError as _err:  # a notebook without exercises yet

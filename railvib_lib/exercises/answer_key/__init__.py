@@ -12,8 +12,12 @@ import numpy as np
 from .. import _core
 from ._provide import ANSWERS, Answer, provide
 
-for _nn in ("01", "02", "03", "04", "05", "06", "07", "08"):
-    import_module(f"{__name__}.nb{_nn}")
+for _nn in ("01", "02", "03", "04", "05", "06", "07", "08", "09"):
+    try:
+        import_module(f"{__name__}.nb{_nn}")
+    except ModuleNotFoundError as _err:  # a notebook without exercises yet
+        if _err.name != f"{__name__}.nb{_nn}":
+            raise
 
 __all__ = ["ANSWERS", "Answer", "provide", "solution", "expected", "wrong"]
 
