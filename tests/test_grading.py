@@ -30,7 +30,7 @@ def course(tmp_path_factory):
     course = tmp_path_factory.mktemp("nbgrader") / "railvib-course"
     run = subprocess.run([sys.executable, "-m", "railvib_lib.grading", "--course", str(course)],
                          capture_output=True, text=True, check=True)
-    assert "8 assignments" in run.stdout
+    assert "9 assignments" in run.stdout
     return course
 
 

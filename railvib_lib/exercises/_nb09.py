@@ -40,7 +40,8 @@ register("09.1", "warm-up", "numeric",
          "the critical speed of the CHN60 rail on a Winkler foundation of 50 MN/m²",
          reference=lambda: float(rv.minimum_phase_speed(_winkler_track(50e6)).speed),
          mistakes=((lambda ref: ref / math.sqrt(2.0),
-                    "the factor sqrt(2) is missing: the minimum of v^2(k) is 2 sqrt(k E I)/m"),
+                    "a factor sqrt(2) is missing: find the minimum of the phase speed squared over k "
+                    "again, and take its square root"),
                    (lambda ref: 3.6 * ref, "this is in km/h: give m/s"),
                    (lambda ref: ref / 3.6, "give the speed in m/s, not divided by 3.6"),
                    (lambda ref: ref * 1e-3 ** 0.25,
@@ -60,15 +61,24 @@ register("09.2", "core", "derivation",
                     "that is the cut-on frequency of the beam on its foundation (k -> 0): at the "
                     "critical speed the wavenumber is not zero"),
                    (lambda: (k_w / EI) ** sp.Rational(1, 4),
-                    "that is the wavenumber at the critical speed, not the frequency: omega = k v"),
+                    "this is not a frequency: its units are not rad/s. The load feels a wave "
+                    "at omega = k v"),
                    (lambda: sp.sqrt(2) * (k_w * EI) ** sp.Rational(1, 4) / sp.sqrt(m),
-                    "that is the critical speed itself: the frequency is the wavenumber times it")),
+                    "this has the units of a speed (m/s), not of an angular frequency (rad/s)")),
          hint="the load feels each wavenumber at omega = k v: take the wavenumber where the phase "
               "speed is smallest and multiply by that speed",
          written=True)
 
 
 # ---------------------------------------------------------------- 09.3: a band difference at another speed
+def _interpolated():
+    """Linear interpolation in speed of the 20 Hz band between 80 and 160 km/h (a mistake)."""
+    d = rv.moving_band_differences(rv.paper_track("floating_slab", "rail_pad"), rv.PAPER_WHEEL,
+                                   bands=rv.third_octave_bands(20, 20))
+    x80, x160 = d["interaction"][:, 0]
+    return float(x80 + (x160 - x80) * (100 - 80) / (160 - 80))
+
+
 register("09.3", "core", "numeric",
          "moving minus standing wheel, 20 Hz band, slab + rail pad, 100 km/h (dB)",
          reference=lambda: float(rv.moving_band_differences(
@@ -81,8 +91,13 @@ register("09.3", "core", "numeric",
                    (lambda: float(rv.moving_band_differences(
                        rv.paper_track("floating_slab", "super_elastic"), rv.PAPER_WHEEL,
                        speeds=100 / 3.6, bands=rv.third_octave_bands(20, 20))["interaction"][0, 0]),
-                    "this is the slab with the super-elastic fastener: take the rail pad")),
-         unit="dB", rtol=5e-4, atol=0.05,
+                    "this is the slab with the super-elastic fastener: take the rail pad"),
+                   (lambda: 0.6 + (2.1 - 0.6) * (100 - 80) / (160 - 80),
+                    "you interpolated between printed speeds: compute it at 100 km/h"),
+                   (lambda: _interpolated(),
+                    "you interpolated between printed speeds: compute it at 100 km/h")),
+         # atol 0.01 dB: tight enough that interpolating between 80 and 160 km/h fails
+         unit="dB", rtol=5e-4, atol=0.01,
          hint="call rv.moving_band_differences for one speed (in m/s) and the one band 20 Hz",
          written=True)
 

@@ -121,25 +121,58 @@ def fig_band_differences(diffs):
     return fig
 
 
-def fig_history(hist, title):
-    """Contact force and force into the structure of one impact against time (kN against ms)."""
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+def fig_history(hist, title, zoom=8.0):
+    """Contact force (zoomed to the first ``zoom`` ms, the impact) and force into the structure
+    (0-60 ms) of one impact against time (kN against ms)."""
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 6))
     t = 1e3 * hist.t
     a1.plot(t, hist.contact_force / 1e3, label="contact force F")
     a1.fill_between(t, 0, hist.contact_force.max() / 1e3, where=hist.contact_force == 0,
                     color="C3", alpha=0.25, label="no contact")
     a1.axhline(hist.static_load / 1e3, color="0.5", ls=":", label="P0")
-    a1.set(ylabel="F (kN)", title=title)
+    a1.set(xlabel="time (ms)", ylabel="F (kN)", title=f"{title}: the impact, 0-{zoom:g} ms",
+           xlim=(0, zoom))
     a1.legend(loc="upper right")
     a2.plot(t, hist.bearing_force / 1e3, color="C2", label="force into the structure F_b")
     a2.axhline(hist.static_load / 1e3, color="0.5", ls=":")
-    a2.set(xlabel="time (ms)", ylabel="F_b (kN)")
+    a2.axvspan(0, zoom, color="0.5", alpha=0.12, label=f"0-{zoom:g} ms (above)")
+    a2.set(xlabel="time (ms)", ylabel="F_b (kN)", xlim=(0, 60))
     a2.legend(loc="upper right")
     for a in (a1, a2):
         a.grid(True, alpha=0.3)
-    a2.set_xlim(0, 60)
     fig.tight_layout()
     return fig
+
+
+def contact_gaps(hist):
+    """The intervals without contact of an :class:`~railvib_lib.impact.ImpactHistory`.
+
+    Returns
+    -------
+    list of (float, float)
+        Start and end, s, of each contiguous run of samples with zero contact force.
+    """
+    off = np.r_[0, (hist.contact_force == 0).astype(int), 0]
+    starts, ends = np.flatnonzero(np.diff(off) == 1), np.flatnonzero(np.diff(off) == -1) - 1
+    return [(float(hist.t[a]), float(hist.t[b])) for a, b in zip(starts, ends)]
+
+
+def first_landing(hist):
+    """The rail and the wheel when the wheel first lands again after losing contact.
+
+    Returns
+    -------
+    dict
+        ``rise``: how far the rail rises (m) from the first loss of contact to the landing;
+        ``rail_up``: the rail's upward speed at the landing (m/s), from its displacement
+        differentiated in time; ``wheel_down``: the wheel's downward speed there (m/s).
+    """
+    off = hist.contact_force == 0
+    i0 = int(np.flatnonzero(off)[0])
+    i1 = i0 + int(np.flatnonzero(~off[i0:])[0])
+    rail_speed = np.gradient(hist.rail_displacement, hist.t)     # downward positive
+    return dict(rise=float(hist.rail_displacement[i0] - hist.rail_displacement[i1]),
+                rail_up=float(-rail_speed[i1]), wheel_down=float(hist.wheel_velocity[i1]))
 
 
 def fig_peaks(hists, tracks):
@@ -149,7 +182,9 @@ def fig_peaks(hists, tracks):
     for key in tracks:
         for ax, what in ((a1, "peak_force"), (a2, "peak_bearing_force")):
             kmh, peak = peaks_of(hists, key, what)
-            ax.plot(kmh, peak / P0, marker="o", label=SHORT[key], **STYLE[key])
+            slab = key[0] == "floating_slab"      # the slab's open squares show over the sleeper's
+            ax.plot(kmh, peak / P0, marker="s" if slab else "o", ms=9 if slab else 5,
+                    mfc="none" if slab else None, label=SHORT[key], **STYLE[key])
     a1.set(xlabel="speed (km/h)", ylabel="peak contact force / P0",
            title="1 mm × 50 mm flat: contact force")
     a2.set(xlabel="speed (km/h)", ylabel="peak force into the structure / P0",

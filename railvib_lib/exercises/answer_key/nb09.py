@@ -46,7 +46,9 @@ def _band_100(fastener="rail_pad", speed=100 / 3.6):
 provide("09.3", solution=lambda: round(_band_100(), 2),
         wrong=(lambda: _band_100(speed=100.0),              # m/s for km/h
                lambda: _band_100("super_elastic"),          # the other fastener
-               lambda: 0.0))                                # the standing wheel's answer
+               lambda: 0.0,                                 # the standing wheel's answer
+               lambda: 0.975,                               # interpolated from the print
+               lambda: 1.0))
 
 
 @lru_cache(maxsize=None)
