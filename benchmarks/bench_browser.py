@@ -217,7 +217,9 @@ def report(run: Run, r: dict, where: str) -> None:
     print(f"  websocket bytes per update: median {np.median(sizes):,.0f} "
           f"(min {sizes.min():,.0f}, max {sizes.max():,.0f})")
     if run.first_curves is not None:
-        print(f"  page request -> live curves drawn: {run.first_curves / 1000:.2f} s")
+        seconds = run.first_curves / 1000
+        print(f"  page request -> live curves drawn: {seconds:.2f} s (goal <= 5 s: "
+              f"{'met' if seconds <= 5.0 else 'MISSED'})")
 
 
 def ratios(front: str, old: dict, new: dict, old_run: Run, new_run: Run) -> None:

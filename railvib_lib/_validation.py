@@ -13,7 +13,8 @@ masked arrays (their mask would be ignored).
 from __future__ import annotations
 
 import math
-from numbers import Integral, Real
+from decimal import Decimal
+from numbers import Integral, Rational, Real
 
 import numpy as np
 
@@ -48,7 +49,12 @@ def show(value) -> str:
     if isinstance(value, (Integral, np.integer)):
         return str(int(value))
     if isinstance(value, (Real, np.floating)):
-        return repr(float(value))
+        try:
+            return repr(float(value))
+        except OverflowError:  # Fraction(10**400, 3): beyond floating point, as 3.333e+399
+            if isinstance(value, Rational):
+                return f"{Decimal(value.numerator) / Decimal(value.denominator):.3e}"
+            return repr(value)
     if isinstance(value, np.ndarray):
         if value.ndim == 0:
             return show(value[()])
@@ -115,12 +121,14 @@ def check_count(name: str, value, minimum: int = 1, maximum: int | None = None, 
     return value
 
 
-def real_array(name: str, value, unit: str = "", what: str = "a number or a 1-D array of numbers") -> np.ndarray:
-    """``value`` as a float array (0-d or 1-D), refusing types that are not real numbers.
+def real_array(name: str, value, unit: str = "", what: str = "a number or a 1-D array of numbers",
+               any_shape: bool = False) -> np.ndarray:
+    """``value`` as a float array (0-d or 1-D; any shape with ``any_shape``), refusing
+    types that are not real numbers.
 
     Refused with a ValueError naming ``name``: None, bool, strings, complex, dates and times,
-    objects, masked arrays and arrays of more than one dimension. NaN and inf pass (the caller
-    decides about them).
+    objects, masked arrays and arrays of more than one dimension (unless ``any_shape``, which
+    accepts arrays of any number of dimensions). NaN and inf pass (the caller decides about them).
     """
     if isinstance(value, np.ma.MaskedArray):
         raise ValueError(f"{name} must be plain numbers, not a masked array (its mask would be ignored); "
@@ -134,12 +142,17 @@ def real_array(name: str, value, unit: str = "", what: str = "a number or a 1-D 
     if arr.dtype.kind == "O" and arr.size and all(is_real_number(v) for v in arr.flat):
         # e.g. fractions.Fraction, or 10**400: real numbers numpy keeps as objects
         arr = np.array([_as_float(v) for v in arr.flat], dtype=float).reshape(arr.shape)
+        huge = [v for v, x in zip(np.asarray(value, dtype=object).flat, arr.flat)
+                if not math.isfinite(x) and not isinstance(v, (float, np.floating))]
+        if huge:  # 10**400: say what was given, not the inf it would become
+            raise ValueError(f"{name} must be {what}{_unit_text(unit)} within the range of floating-point "
+                             f"numbers (about 1.8e308); got {name} = {show(huge[0])}.")
     if arr.dtype.kind not in "iuf":
         kind = {"b": "true/false values", "c": "complex numbers", "M": "dates", "m": "time spans",
                 "U": "text", "S": "text", "O": "objects"}.get(arr.dtype.kind, f"values of type {arr.dtype}")
         raise ValueError(f"{name} must be {what}{_unit_text(unit)}, real numbers; got {kind}: "
                          f"{name} = {show(value)}.")
-    if arr.ndim > 1:
+    if arr.ndim > 1 and not any_shape:
         raise ValueError(f"{name} must be {what}{_unit_text(unit)}; got an array of shape {arr.shape}.")
     return arr.astype(float, copy=False)
 
@@ -157,9 +170,12 @@ def as_frequencies(f, name: str = "frequency f") -> np.ndarray:
     return arr
 
 
-def as_positions(z, name: str = "position z") -> np.ndarray:
-    """Positions along the rail in m, as a float array (scalar or 1-D), checked to be finite."""
-    arr = real_array(name, z, "m", "a number or a 1-D array of positions along the rail")
+def as_positions(z, name: str = "position z", any_shape: bool = False) -> np.ndarray:
+    """Positions along the rail in m, as a float array (scalar or 1-D; any shape with
+    ``any_shape``), checked to be finite."""
+    what = ("a number or an array of positions along the rail" if any_shape
+            else "a number or a 1-D array of positions along the rail")
+    arr = real_array(name, z, "m", what, any_shape=any_shape)
     if not np.all(np.isfinite(arr)):
         first = arr[~np.isfinite(arr)].flat[0] if arr.ndim else float(arr)
         raise ValueError(f"{name} must be a finite distance along the rail (in m); got {show(first)} m.")

@@ -305,14 +305,15 @@ def free_beam_green(rail: Rail, f, x, beam: str = "euler") -> np.ndarray:
         G -> -(1 + i) / (4 E I s^3), like f^(-3/2); it is returned as long as it is
         a floating-point number (down to about 1e-200 Hz).
     x : float or array_like
-        Distance from the load, m; a finite number or a 1-D array. The response is
-        symmetric in x.
+        Distance from the load, m: finite numbers, a number or an array of any shape
+        (0-D, 1-D, 2-D, ...). The response is symmetric in x.
     beam : {"euler", "timoshenko"}
 
     Returns
     -------
     numpy.ndarray of complex
-        Shape ``f.shape + x.shape``.
+        Receptance in m/N, shape ``f.shape + x.shape``: element ``[i, j, k]`` is at ``f[i]``
+        and ``x[j, k]``; a numpy scalar for a number f and a number x.
 
     Raises
     ------
@@ -323,7 +324,7 @@ def free_beam_green(rail: Rail, f, x, beam: str = "euler") -> np.ndarray:
     _check_rail(rail)
     check_beam(beam)
     f = as_frequencies(f)
-    x = as_positions(x, name="position x")
+    x = as_positions(x, name="position x", any_shape=True)
     if np.any(f <= 0):
         raise ValueError("the free-beam Green's function needs frequencies f > 0 Hz: a free rail has no static "
                          "receptance (it would move as a rigid body); got f = 0 Hz.")

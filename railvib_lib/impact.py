@@ -79,6 +79,9 @@ MIN_STEPS_PER_PERIOD = 10
 DEFAULT_STEPS_PER_PERIOD = 40
 #: The most time steps of one history (memory and time).
 MAX_STEPS = 2_000_000
+#: The most samples of an impulse-response window (2^22: about 0.7 GB at the peak, 4 s, for the
+#: rail's and the bearing's response; the window of dt = 0.24 us over the 1 s minimum).
+MAX_WINDOW = 2**22
 #: Periods of the track's lower two-mass mode the record must run on after the flat has passed.
 DECAY_PERIODS = 2.0
 _DAMPING = ("viscous", "hysteretic")
@@ -196,7 +199,7 @@ def impulse_response(receptance_fn, dt: float, n: int):
     dt : float
         Time step, s.
     n : int
-        Number of samples of the window, even, >= 4.
+        Number of samples of the window, even, from 4 to :data:`MAX_WINDOW` (2^22).
 
     Returns
     -------
@@ -209,13 +212,14 @@ def impulse_response(receptance_fn, dt: float, n: int):
     Raises
     ------
     ValueError
-        If dt is not a positive number, n not an even whole number >= 4, or the function
-        returns values of the wrong shape or not finite.
+        If dt is not a positive number, n not an even whole number from 4 to 2^22, or the
+        function returns values of the wrong shape or not finite.
     """
     dt = check_positive("dt", dt, "s")
-    if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 4 or n % 2:
-        raise ValueError(f"n must be an even whole number of samples, at least 4; got n = "
-                         f"{show(n)}.")
+    if (isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 4 or n % 2
+            or n > MAX_WINDOW):
+        raise ValueError(f"n must be an even whole number of samples, at least 4 and at most "
+                         f"{MAX_WINDOW} (memory); got n = {show(n)}.")
     n = int(n)
     f = np.fft.rfftfreq(n, dt)
     alpha = np.asarray(receptance_fn(f), dtype=complex)
@@ -233,8 +237,16 @@ def impulse_response(receptance_fn, dt: float, n: int):
 
 
 def _window(dt: float, duration: float) -> int:
-    """Samples of the impulse-response window: a power of 2, >= 2 records and >= MIN_WINDOW."""
-    need = max(2.0 * duration, MIN_WINDOW) / dt
+    """Samples of the impulse-response window: a power of 2, >= 2 records and >= MIN_WINDOW;
+    a ValueError naming dt and duration if that is more than MAX_WINDOW."""
+    window = max(2.0 * duration, MIN_WINDOW)
+    need = window / dt
+    if not need <= MAX_WINDOW:
+        raise ValueError(
+            f"dt = {show(dt)} s is too small for this record: the impulse response's window "
+            f"({window:.4g} s: two records of duration = {show(duration)} s, and at least "
+            f"{MIN_WINDOW:g} s) would take {need:.3g} samples, more than {MAX_WINDOW} (memory); "
+            f"give dt >= {window / MAX_WINDOW:.3g} s.")
     return 1 << max(2, math.ceil(math.log2(need)))
 
 
@@ -248,7 +260,8 @@ def rail_impulse_response(track: Track, dt: float, duration: float):
     dt : float
         Time step, s.
     duration : float
-        The record the response is for, s; the window is at least 2 records and 1 s.
+        The record the response is for, s; the window is at least 2 records and 1 s, and
+        at most :data:`MAX_WINDOW` (2^22) steps dt: a ValueError names dt otherwise.
 
     Returns
     -------
@@ -459,7 +472,8 @@ def contact_history(track: Track, wheel: Wheel, roughness, dt: float, *,
     roughness : array_like
         r at t_n = n dt, m (Eq. 14: negative for a dip). r[0] should be 0 (the start is static).
     dt : float
-        Time step, s.
+        Time step, s; the impulse responses' window (at least 1 s and two records) must fit
+        in :data:`MAX_WINDOW` (2^22) steps.
     static_load : float, optional
         P0, N (assumed, default 70 kN).
     damping : {"viscous", "hysteretic"}, optional
@@ -645,7 +659,8 @@ def impact_force(track: Track, wheel: Wheel, speed: float, flat_depth: float, fl
     ValueError
         For a speed that is negative, zero or NaN; a flat deeper than it is long or not a
         positive size; a record too short for the flat to pass and the track to ring down;
-        a dt too large for the contact resonance or the flat; bad damping or contact.
+        a dt too large for the contact resonance or the flat, or so small that the
+        impulse response's window would exceed 2^22 samples; bad damping or contact.
     """
     speed, depth, length, duration, dt = _flat_inputs(track, wheel, speed, flat_depth, flat_length,
                                                       duration, dt)

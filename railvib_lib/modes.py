@@ -26,7 +26,7 @@ from ._validation import as_frequencies, check_count, real_array, show
 from .bands import roughness_band_levels, third_octave_bands
 from .decay import track_decay_rate
 from .parameters import Track
-from .track import force_ratios, rail_receptance
+from .track import _check_track, force_ratios, rail_receptance
 from .wheel import PAPER_WHEEL, interaction_force
 
 __all__ = ["frozen", "DEFAULT_FREQUENCIES", "DECAY_RAIL_LOSS_FACTOR", "NOISE_BANDS", "NOISE_SPEED",
@@ -80,8 +80,10 @@ def two_mass_modes(track: Track) -> dict:
     Raises
     ------
     ValueError
-        If the frequencies overflow (stiffnesses and masses far outside any track's).
+        If ``track`` is not a Track, or the frequencies overflow (stiffnesses and masses far
+        outside any track's).
     """
+    _check_track(track)
     kp, kb = float(track.pad.stiffness), float(track.bearing.stiffness)
     m_r, rho = float(track.rail.mass_per_length), float(track.mass)
     nan = float("nan")
@@ -239,8 +241,10 @@ def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dic
         the pad over a sleeper held still; ``"two_mass_estimate"`` and
         ``"two_mass_lower"``: the upper and lower undamped two-mass frequencies
         (:func:`two_mass_natural_frequencies`); ``"mass_spring_estimate"``:
-        sqrt(k_b/rho_l)/2pi, the sleeper or slab alone on its bearing.
+        sqrt(k_b/rho_l)/2pi, the sleeper or slab alone on its bearing (NaN without a
+        mass layer, rho_l = 0).
     """
+    _check_track(track)
     f = DEFAULT_FREQUENCIES if f is None else as_frequencies(f)
     if f.ndim != 1 or f.size < 3:
         raise ValueError("f must be a 1-D grid of at least 3 frequencies in Hz (to find peaks on it); "
@@ -256,12 +260,14 @@ def track_peaks(track: Track, f=None, wheel=PAPER_WHEEL, *, curves_=None) -> dic
         "pad_estimate": math.sqrt(track.pad.stiffness / track.rail.mass_per_length) / (2 * math.pi),
         "two_mass_estimate": upper,
         "two_mass_lower": lower,
-        "mass_spring_estimate": math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi),
+        "mass_spring_estimate": (math.sqrt(track.bearing.stiffness / track.mass) / (2 * math.pi)
+                                 if track.mass > 0 else float("nan")),
     }
 
 
 def with_rail_damping(track: Track, loss_factor: float = DECAY_RAIL_LOSS_FACTOR) -> Track:
     """The same track with the rail's loss factor set (for the decay rate and rail noise)."""
+    _check_track(track)
     return dataclasses.replace(track, rail=dataclasses.replace(track.rail, loss_factor=loss_factor))
 
 

@@ -117,6 +117,12 @@ _FFT_MAX_POINTS = 2**22
 _E1_ASYMPTOTIC = 40.0
 
 
+#: The fastest speed accepted, m/s: the speed of light. (The residue sums lose all precision
+#: above about 1e14 m/s; a train runs below about 100 m/s, a track's critical speed is a few
+#: hundred m/s.)
+MAX_SPEED = 299_792_458.0
+
+
 # --------------------------------------------------------------------------- input checks
 def _speed_array(speed, name: str = "speed") -> np.ndarray:
     arr = real_array(name, speed, "m/s", "a number or a 1-D array of speeds")
@@ -127,6 +133,11 @@ def _speed_array(speed, name: str = "speed") -> np.ndarray:
             f"{name} must be zero or positive and finite (in m/s; the load moves towards +z, so a "
             f"speed is "
             f"never negative); got {name} = {show(first)} m/s.")
+    if np.any(arr > MAX_SPEED):
+        first = arr[arr > MAX_SPEED].flat[0] if arr.ndim else float(arr)
+        raise ValueError(
+            f"{name} must be at most the speed of light, {MAX_SPEED:.0f} m/s (a train runs below "
+            f"about 100 m/s); got {name} = {show(first)} m/s.")
     return arr
 
 
@@ -683,7 +694,8 @@ def moving_load_deflection(track: Track, speed, xi, load=1.0, method: str = "aut
     track : Track
         The layered track (CHN60: E = 2.1e11 Pa, rho = 7850 kg/m^3 assumed).
     speed : float or array_like
-        Speed v of the load, m/s, >= 0, scalar or 1-D; the load moves towards +z.
+        Speed v of the load, m/s, from 0 to the speed of light (:data:`MAX_SPEED`), scalar or
+        1-D; the load moves towards +z.
     xi : float or array_like
         Position in the moving frame, xi = z - v t, m: **xi > 0 ahead of the load, xi < 0 behind**.
     load : float, optional
@@ -732,7 +744,7 @@ def dynamic_amplification(track: Track, speeds, method: str = "auto") -> np.ndar
     track : Track
         The layered track.
     speeds : float or array_like
-        Speeds, m/s, >= 0, scalar or 1-D.
+        Speeds, m/s, from 0 to :data:`MAX_SPEED`, scalar or 1-D.
     method : {"auto", "residues", "fft"}, optional
         As for :func:`moving_load_deflection`.
 
@@ -773,7 +785,7 @@ def moving_contact_receptance(track: Track, f, speed, xi=0.0, method: str = "aut
     f : float or array_like
         Frequency of the force in the wheel's frame, Hz (>= 0), scalar or 1-D.
     speed : float
-        Speed of the wheel, m/s, >= 0 (towards +z).
+        Speed of the wheel, m/s, from 0 to :data:`MAX_SPEED` (towards +z).
     xi : float or array_like, optional
         Position relative to the wheel, m, xi > 0 ahead (default 0: the contact point).
     method, points, k_max
@@ -848,7 +860,8 @@ def moving_interaction_force(track: Track, wheel: Wheel, f, speed, roughness=1e-
     f : float or array_like
         Frequency in the wheel's frame, Hz (>= 0), scalar or 1-D: a roughness of wavelength v / f.
     speed : float
-        Speed, m/s, >= 0. At 0 the result is the paper's :func:`railvib_lib.interaction_force`.
+        Speed, m/s, from 0 to :data:`MAX_SPEED`. At 0 the result is the paper's
+        :func:`railvib_lib.interaction_force`.
     roughness : float or array_like, optional
         Complex roughness amplitude R, m (default 1 micrometre), scalar or one per frequency.
     method : {"auto", "residues", "fft"}, optional

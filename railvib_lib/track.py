@@ -53,9 +53,23 @@ returned; where it is truly unbounded a ``ValueError`` says what happens there:
 * 0 Hz on a track without static support (k_p = 0 or k_b = 0): the static
   deflection is infinite.
 
-Inputs so far out of range that the arithmetic would overflow (e.g. f = 1e150 Hz,
-a loss factor of 1e300, rho_l = 1e300 kg/m) are refused with a ValueError naming
-the input, before anything is computed.
+Input range
+-----------
+Inputs so far out of range that the arithmetic would overflow are refused with a
+ValueError naming the input, before anything is computed: any of |k_p|, |k_b|,
+rho_l omega^2 and m_r omega^2 beyond 1e70 N/m^2 (``_RANGE_LIMIT``), e.g. a loss factor
+of 1e300, rho_l = 1e300 kg/m, or a frequency above 9.2e32 Hz for rho_l = 300 kg/m
+(5.0e32 Hz for 1000 kg/m; the model is meant for frequencies up to a few kHz).
+
+The bounded ratios (:func:`force_ratios`, :func:`force_transmissibility`,
+:func:`pad_force_transmissibility`) are the exception for the frequency: where only the
+frequency is absurd they are computed divided through by omega^4, without overflow, and
+return their high-frequency limits T_F -> |k_p k_b| / (m_r rho_l omega^4) and
+|F_pad/F| -> |k_p| / (m_r omega^2) (|k_s| / (m_r omega^2), k_s = k_p k_b / (k_p + k_b),
+for both without a mass layer), which reach 0 where they fall below the smallest
+floating-point number (T_F beyond about 1e83 Hz for the paper's tracks). A layer with
+viscous damping c is still refused where omega c exceeds 1e70 N/m^2 (1.6e65 Hz for
+c = 1e4 N s/m^2).
 """
 
 from __future__ import annotations
@@ -84,7 +98,7 @@ __all__ = [
 #: The largest stiffness-like term (|k_p|, |k_b|, rho_l omega^2, m_r omega^2 in N/m^2; for the
 #: wheel M omega^2, k_H in N/m) the model accepts. The formulas multiply up to four such terms,
 #: so 1e70 keeps every product far below the overflow of double precision (about 1.8e308);
-#: a real track is below about 1e12.
+#: a real track is below about 1e12. The force ratios scale the inertias instead (_ratios).
 _RANGE_LIMIT = 1e70
 
 
@@ -163,7 +177,13 @@ class _Terms(NamedTuple):
     blocked: np.ndarray  # D = 0 with k_p != 0: undamped blocked resonance, k_f infinite
 
 
-def _terms(track: Track, f1: np.ndarray, result: str) -> _Terms:
+def _terms(track: Track, f1: np.ndarray, result: str, inertia_limit: bool = True) -> _Terms:
+    """The terms on the grid, after the range check.
+
+    ``inertia_limit=False`` (for :func:`_ratios`, which scales the inertias) lets an inertia
+    rho_l omega^2 or m_r omega^2 beyond _RANGE_LIMIT through where the frequency is the absurd
+    input (as :func:`_frequency_or` decides); an absurd mass is refused as always.
+    """
     with np.errstate(all="ignore"):
         w = 2.0 * np.pi * f1
         w2 = w * w
@@ -173,15 +193,22 @@ def _terms(track: Track, f1: np.ndarray, result: str) -> _Terms:
         w_max = float(w.max()) if w.size else 0.0
         w2_max = w_max * w_max
         bound = max(track.pad._largest(kp, w_max), track.bearing._largest(kb, w_max), max(track.mass, m_r) * w2_max)
+        f_far = np.where(f1 > 0, np.abs(np.log10(f1 / 1e3)), 0.0)  # decades from 1 kHz
+
+        def inertia(mass: float, ordinary: float) -> np.ndarray:
+            if inertia_limit:
+                return mass * w2
+            return np.where(f_far >= _log_distance(mass, ordinary), 0.0, mass * w2)
+
         _check_range(result, f1, bound, lambda: (
             ("the pad's dynamic stiffness |k_p|", np.abs(kp),
              lambda i: _layer_culprit(track.pad, "pad", f1[i], kp[i])),
             ("the bearing's dynamic stiffness |k_b|", np.abs(kb),
              lambda i: _layer_culprit(track.bearing, "bearing", f1[i], kb[i])),
-            ("the inertia of the mass layer rho_l omega^2", track.mass * w2,
+            ("the inertia of the mass layer rho_l omega^2", inertia(track.mass, 1e3),
              lambda i: _frequency_or(f1[i], 1e3, f"the mass per metre rho_l = {show(track.mass)} kg/m",
                                      track.mass, 1e3)),
-            ("the inertia of the rail m_r omega^2", m_r * w2,
+            ("the inertia of the rail m_r omega^2", inertia(m_r, 60.0),
              lambda i: _frequency_or(f1[i], 1e3, f"the rail's mass per metre m_r = rho_r A_r = {m_r:.6g} kg/m",
                                      m_r, 60.0)),
         ))
@@ -494,10 +521,29 @@ def mass_receptance(track: Track, f, z=0.0) -> np.ndarray:
 
 # --------------------------------------------------------------------------- Eqs. (12)-(13)
 def _ratios(track: Track, t: _Terms):
+    m_r, rho = track.rail.mass_per_length, track.mass
     with np.errstate(all="ignore"):
-        delta = t.kp * t.num - track.rail.mass_per_length * t.w2 * t.d
+        delta = t.kp * t.num - m_r * t.w2 * t.d
         pad = t.kp * t.num / delta
         bearing = t.kp * t.kb / delta
+        # Where an inertia exceeds _RANGE_LIMIT (only if _terms was told to let it through) the
+        # products above may overflow: there Delta and the numerators are divided by omega^4,
+        # with a = k_p / omega^2 and b = k_b / omega^2 (each divided twice by omega, so neither
+        # omega^2 nor omega^4 is formed). No mass layer: then F_pad = F_b = F h / (h - m_r),
+        # h = k_s / omega^2 with k_s = k_p k_b / (k_p + k_b), which stays finite as h -> 0.
+        high = ~(max(rho, m_r) * t.w2 <= _RANGE_LIMIT)
+        if high.any():
+            w = 2.0 * np.pi * t.f[high]
+            a, b = t.kp[high] / w / w, t.kb[high] / w / w
+            if rho > 0:
+                scaled = a * (b - rho) - m_r * (a + b - rho)
+                pad[high], bearing[high] = a * (b - rho) / scaled, a * b / scaled
+            else:
+                ks = t.kp[high] * t.kb[high] / (t.kp[high] + t.kb[high])
+                h = ks / w / w
+                scaled = h - m_r
+                pad[high] = bearing[high] = h / scaled
+            delta[high] = scaled
     reasons = (
         lambda i: _no_support(track, t, i),
         lambda i: _loose_mass(track, t, i),
@@ -532,17 +578,23 @@ def force_ratios(track: Track, f):
     -------
     pad, bearing : numpy.ndarray of complex
         Dimensionless ratios, shape of ``f`` (numpy scalars for a scalar ``f``).
-        At the blocked resonance of an undamped track they are 1 and -k_b/k_p.
+        At the blocked resonance of an undamped track they are 1 and -k_b/k_p. At any
+        frequency, however large, their value: above about 1e32 Hz (where rho_l omega^2
+        or m_r omega^2 exceeds 1e70 N/m^2) it is computed divided through by omega^4,
+        and is the high-frequency limit, -k_p / (m_r omega^2) and
+        k_p k_b / (m_r rho_l omega^4), or 0 where that is below the smallest float.
 
     Raises
     ------
     ValueError
         For bad input; at 0 Hz without static support; at the two natural
-        frequencies of an undamped track (Delta = 0), where they are unbounded.
+        frequencies of an undamped track (Delta = 0), where they are unbounded; for a
+        stiffness, loss factor, viscous damping or mass far out of range (see the
+        module's notes on the input range).
     """
     _check_track(track)
     f, f1 = _grid(f)
-    pad, bearing = _ratios(track, _terms(track, f1, "the force ratios"))
+    pad, bearing = _ratios(track, _terms(track, f1, "the force ratios", inertia_limit=False))
     return _shaped(pad, f.shape), _shaped(bearing, f.shape)
 
 
@@ -560,7 +612,14 @@ def force_transmissibility(track: Track, f) -> np.ndarray:
     -------
     numpy.ndarray of float
         Dimensionless, shape of ``f`` (a numpy scalar for a scalar ``f``). 1 at 0 Hz
-        for any track with static support.
+        for any track with static support. At an absurdly high frequency its limit
+        |k_p k_b| / (m_r rho_l omega^4), without overflow (e.g. 9.3e-153 at 1e40 Hz for
+        the booted sleeper), and 0 where that is below the smallest float.
+
+    Raises
+    ------
+    ValueError
+        As :func:`force_ratios`.
 
     Notes
     -----
@@ -585,7 +644,13 @@ def pad_force_transmissibility(track: Track, f) -> np.ndarray:
     Returns
     -------
     numpy.ndarray of float
-        Dimensionless, shape of ``f`` (a numpy scalar for a scalar ``f``).
+        Dimensionless, shape of ``f`` (a numpy scalar for a scalar ``f``). At an absurdly
+        high frequency its limit |k_p| / (m_r omega^2), without overflow.
+
+    Raises
+    ------
+    ValueError
+        As :func:`force_ratios`.
     """
     return np.abs(force_ratios(track, f)[0])
 

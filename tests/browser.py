@@ -202,7 +202,7 @@ def open_in_lab(page, url: str) -> None:
     page.goto(url, timeout=120_000)
     page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
     page.locator(".jp-StatusBar-Widget", has_text="Idle").first.wait_for(timeout=120_000)
-    page.wait_for_timeout(1000)
+    page.locator(".jp-Notebook .jp-Cell").first.wait_for(timeout=60_000)
 
 
 def kernel_processes(server: subprocess.Popen) -> list:
@@ -229,12 +229,96 @@ def kernel_eval(server: subprocess.Popen, expression: str, timeout: float = 60.0
     A second client on the kernel's connection file (the ``-f`` argument of its command line),
     as ``jupyter console --existing`` would be: the page's own outputs are not touched.
     """
-    from jupyter_client import BlockingKernelClient
-
     kernels = kernel_processes(server)
     assert len(kernels) == 1, f"{len(kernels)} kernels running"
     cmd = kernels[0].cmdline()
-    client = BlockingKernelClient(connection_file=cmd[cmd.index("-f") + 1])
+    return _evaluate(cmd[cmd.index("-f") + 1], expression, timeout)
+
+
+# --- one JupyterLab, one Voila and one Chromium for the whole test run --------------------------
+
+class SharedServers:
+    """JupyterLab and Voila (directory mode) serving one folder, ``root/nb``; each test works in
+    its own subfolder of it (:meth:`folder`). Started together (their starts overlap) and stopped
+    at the end of the run: ``tests/conftest.py``'s ``servers`` fixture."""
+
+    def __init__(self, root: Path):
+        self.root = root
+        (root / "nb").mkdir(parents=True, exist_ok=True)
+        lab_port, voila_port = free_port(), free_port()
+        self.lab, self.lab_log = start_server(
+            [sys.executable, "-m", "jupyter", "lab", "--no-browser", f"--port={lab_port}",
+             "--ServerApp.ip=127.0.0.1", f"--IdentityProvider.token={TOKEN}", "--ServerApp.root_dir=.",
+             "--LabApp.news_url=", "--LabApp.check_for_updates_class=jupyterlab.NeverCheckForUpdate",
+             "--allow-root"], root, "jupyterlab")
+        self.voila, self.voila_log = start_server(
+            [sys.executable, "-m", "voila", "--no-browser", f"--port={voila_port}", "--Voila.ip=127.0.0.1"],
+            root, "voila")
+        self.lab_base = f"http://127.0.0.1:{lab_port}"
+        self.voila_base = f"http://127.0.0.1:{voila_port}"
+        try:
+            wait_for_http(f"{self.lab_base}/api/status?token={TOKEN}", self.lab, self.lab_log)
+            wait_for_http(f"tcp:{voila_port}", self.voila, self.voila_log, timeout=180)
+        except Exception:
+            self.close()
+            raise
+
+    def close(self) -> None:
+        stop(self.lab)
+        stop(self.voila)
+
+    def folder(self, name: str) -> Path:
+        """A new, empty subfolder of the served folder, for one test."""
+        path = self.root / "nb" / name
+        path.mkdir()
+        return path
+
+    def relative(self, path: Path) -> str:
+        return path.resolve().relative_to((self.root / "nb").resolve()).as_posix()
+
+    def lab_url(self, path: Path, workspace: str) -> str:
+        """JupyterLab's page for a notebook (or a folder) in a workspace of its own, so that no
+        earlier test's open notebooks are restored."""
+        return f"{self.lab_base}/lab/workspaces/{workspace}/tree/{self.relative(path)}?reset&token={TOKEN}"
+
+    def voila_url(self, path: Path) -> str:
+        return f"{self.voila_base}/voila/render/{self.relative(path)}"
+
+    def sessions(self, path: Path) -> list:
+        """JupyterLab's sessions (notebooks with a kernel) under path."""
+        with urllib.request.urlopen(f"{self.lab_base}/api/sessions?token={TOKEN}", timeout=10) as r:
+            sessions = json.loads(r.read())
+        prefix = self.relative(path)
+        return [s for s in sessions if s["path"] == prefix or s["path"].startswith(prefix + "/")]
+
+    def kernel_ids(self) -> list:
+        """The ids of every kernel JupyterLab runs."""
+        with urllib.request.urlopen(f"{self.lab_base}/api/kernels?token={TOKEN}", timeout=10) as r:
+            return [k["id"] for k in json.loads(r.read())]
+
+    def shut_down(self, path: Path) -> None:
+        """Shut down JupyterLab's kernels of the notebooks under path."""
+        for s in self.sessions(path):
+            request = urllib.request.Request(f"{self.lab_base}/api/sessions/{s['id']}?token={TOKEN}",
+                                             method="DELETE")
+            with contextlib.suppress(OSError):
+                urllib.request.urlopen(request, timeout=30).close()
+
+    def lab_kernel_eval(self, notebook: Path, expression: str, timeout: float = 60.0) -> str:
+        """Evaluate an expression in the kernel of the notebook's JupyterLab session; its repr."""
+        (session,) = [s for s in self.sessions(notebook) if s["path"] == self.relative(notebook)]
+        connection = self.root / "runtime" / f"kernel-{session['kernel']['id']}.json"
+        return _evaluate(connection, expression, timeout)
+
+    def voila_kernels(self) -> set:
+        """The pids of the kernels Voila is running."""
+        return {p.pid for p in kernel_processes(self.voila)}
+
+
+def _evaluate(connection_file, expression: str, timeout: float) -> str:
+    from jupyter_client import BlockingKernelClient
+
+    client = BlockingKernelClient(connection_file=str(connection_file))
     client.load_connection_file()
     client.start_channels()
     try:
@@ -246,3 +330,22 @@ def kernel_eval(server: subprocess.Popen, expression: str, timeout: float = 60.0
         return out["data"]["text/plain"]
     finally:
         client.stop_channels()
+
+
+@contextlib.contextmanager
+def chromium_browser():
+    """Debian's headless Chromium; yields a Playwright Browser. Each test opens its own context
+    (:func:`new_context`): a fresh profile's cookies, storage and routes."""
+    from playwright.sync_api import sync_playwright
+
+    assert Path(CHROMIUM).exists(), "Debian's chromium is needed: apt-get install chromium (.ci/run does)"
+    with sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, headless=True, args=CHROMIUM_ARGS)
+        try:
+            yield browser
+        finally:
+            browser.close()
+
+
+def new_context(browser, width: int = 1280, height: int = 1000):
+    return browser.new_context(viewport={"width": width, "height": height})

@@ -1,7 +1,7 @@
 """Solutions stay folded in a real browser: JupyterLab and Voila, in Debian's headless Chromium.
 
 A student opening a full notebook sees each exercise's "Solution (click to show)" closed, with its code
-hidden, and the code appears only after a click. Uses the server and browser helpers of test_browser.
+hidden, and the code appears only after a click. Uses the run's shared JupyterLab, Voila and Chromium (``tests/conftest.py``).
 """
 
 from __future__ import annotations
@@ -12,17 +12,16 @@ import nbformat
 import pytest
 
 from railvib_lib.coursefiles import is_solution, notebooks, solution_code
-from browser import jupyterlab, screenshot_on_failure, voila
-from test_browser import browser  # noqa: F401
+from browser import screenshot_on_failure
 
 NOTEBOOK = next(p for p in notebooks() if p.name.startswith("01_"))
 
 
 @pytest.fixture
-def workdir(tmp_path):
-    (tmp_path / "nb").mkdir()
-    shutil.copy(NOTEBOOK, tmp_path / "nb" / NOTEBOOK.name)
-    return tmp_path
+def notebook(served):
+    """Lecture 01, copied into this test's served folder."""
+    shutil.copy(NOTEBOOK, served / NOTEBOOK.name)
+    return served / NOTEBOOK.name
 
 
 def _first_solution_line():
@@ -46,20 +45,18 @@ def check_folded(page, n_solutions, line):
     assert line in code.inner_text()
 
 
-def test_solutions_folded_in_jupyterlab(workdir, browser):  # noqa: F811
+def test_solutions_folded_in_jupyterlab(notebook, servers, browser, tmp_path):
     n, line = _first_solution_line()
-    with jupyterlab(workdir, NOTEBOOK.name) as (url, log):
-        page = browser.new_page()
-        page.goto(url, timeout=120_000)
-        page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
-        with screenshot_on_failure(page, workdir / "jupyterlab_solutions.png", log):
-            check_folded(page, n, line)
+    page = browser.new_page()
+    page.goto(servers.lab_url(notebook, notebook.parent.name), timeout=120_000)
+    page.locator(".jp-Notebook").first.wait_for(timeout=120_000)
+    with screenshot_on_failure(page, tmp_path / "jupyterlab_solutions.png", servers.lab_log):
+        check_folded(page, n, line)
 
 
-def test_solutions_folded_in_voila(workdir, browser):  # noqa: F811
+def test_solutions_folded_in_voila(notebook, servers, browser, tmp_path):
     n, line = _first_solution_line()
-    with voila(workdir, NOTEBOOK.name) as (url, log, _server):
-        page = browser.new_page()
-        page.goto(url, timeout=180_000)
-        with screenshot_on_failure(page, workdir / "voila_solutions.png", log):
-            check_folded(page, n, line)
+    page = browser.new_page()
+    page.goto(servers.voila_url(notebook), timeout=180_000)
+    with screenshot_on_failure(page, tmp_path / "voila_solutions.png", servers.voila_log):
+        check_folded(page, n, line)

@@ -9,7 +9,7 @@ from scipy import integrate
 
 import railvib_lib as rv
 from railvib_lib import derivation as d
-from railvib_lib.symbols import A_r, E_r, F, I_r, X_r, k1, k2, k_b, k_f, k_p, omega, rho_l, rho_r, z
+from railvib_lib.symbols import A_r, E_r, F, I_r, X_r, k_b, k_f, k_p, omega, rho_l, rho_r, z
 
 PAPER = [(s, fa) for s in rv.SUPPORTS for fa in rv.FASTENERS]
 F_GRID = np.linspace(0.0, 2000.0, 2001)
@@ -164,23 +164,31 @@ def test_eq14_from_the_free_body_differs_from_a_wrong_sign():
 
 
 def test_eq12_closed_form_against_quadrature():
-    """Independent route: integrate k_b X_s(z) over z numerically (library X_s), compare with Eq. (12)."""
+    """Independent route: integrate k_b X_s(z) over z numerically (library X_s), compare with Eq. (12).
+
+    Composite 10-point Gauss-Legendre quadrature out to 40 of each frequency's slowest decay
+    lengths (the rest is below e^-40), on panels of at most an eighth of the shortest wavelength
+    and a tenth of a decay length; the same on twice as many panels agrees."""
     f = np.array([5.0, 30.0, 46.0, 80.0, 150.0, 225.0, 400.0])
+    nodes, weights = np.polynomial.legendre.leggauss(10)
     for support, fastener in PAPER:
         track = rv.paper_track(support, fastener)
         got = d.evaluate("bearing_force", track, f)
-        for fi, gi in zip(f, got):
-            kb = track.bearing.dynamic_stiffness(fi)
-            k1v, k2v = rv.wavenumbers(track, fi)
-            length = 40.0 / min(-k1v.real, -k2v.real)
-            edges = np.linspace(0.0, length, 400)
-
-            def part(a, b, fn):
-                return integrate.quad(lambda zz: fn(kb * rv.mass_receptance(track, fi, zz)), a, b)[0]
-
-            re = sum(part(a, b, np.real) for a, b in zip(edges[:-1], edges[1:]))
-            im = sum(part(a, b, np.imag) for a, b in zip(edges[:-1], edges[1:]))
-            assert 2 * (re + 1j * im) == pytest.approx(gi, rel=1e-6), (support, fastener, fi)
+        kb = track.bearing.dynamic_stiffness(f)
+        k1v, k2v = rv.wavenumbers(track, f)
+        for fi, kbi, k1i, k2i, gi in zip(f, kb, k1v, k2v, got):
+            length = 40.0 / min(-k1i.real, -k2i.real)
+            wavelength = 2 * np.pi / max(abs(k1i.imag), abs(k2i.imag))
+            n = int(np.ceil(max(length / (wavelength / 8), 400)))
+            results = []
+            for panels in (n, 2 * n):
+                edges = np.linspace(0.0, length, panels + 1)
+                half = np.diff(edges)[:, None] / 2
+                z = (edges[:-1, None] + half * (1 + nodes)).ravel()
+                w = (half * weights).ravel()
+                results.append(2 * np.sum(w * kbi * rv.mass_receptance(track, fi, z)))
+            assert results[0] == pytest.approx(results[1], rel=1e-9), (support, fastener, fi)
+            assert results[0] == pytest.approx(gi, rel=1e-6), (support, fastener, fi)
 
 
 def test_eq11_lambdified_against_library(c):

@@ -443,18 +443,24 @@ def test_bad_frequency_grids_are_refused(grid):
 
 
 def test_random_slider_states_never_show_nan_and_markers_sit_on_their_curves(explorer):
-    """400 random states (fixed seed) over the sliders' whole ranges."""
+    """320 random states (fixed seed) over the sliders' whole ranges: 80 rounds of moving each of
+    the four sliders to a random value, every state checked (each move is one update)."""
     rng = np.random.default_rng(12)
     c = explorer.controls
-    for _ in range(400):
-        for name in ("pad_stiffness", "mass", "bearing_stiffness"):
-            c[name].value = 10 ** rng.uniform(c[name].min, c[name].max)
-        c["loss_factor"].value = rng.uniform(c["loss_factor"].min, c["loss_factor"].max)
+
+    def check_state():
         assert not re.search(r"\bnan\b", explorer.readout.value.lower()), explorer.readout.value
         for marker in explorer.view.frame["markers"]:  # as sent to the browser
             if marker["x"] is not None:
                 curve = explorer.view.curve(marker["name"])
                 assert np.isclose(marker["y"], np.interp(marker["x"], explorer.f, curve), rtol=1e-6)
+
+    for _ in range(80):
+        for name in ("pad_stiffness", "mass", "bearing_stiffness"):
+            c[name].value = 10 ** rng.uniform(c[name].min, c[name].max)
+            check_state()
+        c["loss_factor"].value = rng.uniform(c["loss_factor"].min, c["loss_factor"].max)
+        check_state()
     for name in ("pad_stiffness", "mass", "bearing_stiffness", "loss_factor"):
         c[name].value = {"pad_stiffness": 100.0, "mass": 300.0, "bearing_stiffness": 25.0, "loss_factor": 0.25}[name]
 

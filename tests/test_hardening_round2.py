@@ -32,8 +32,17 @@ def test_a_number_too_large_for_floating_point_is_a_value_error(make):
 @pytest.mark.parametrize("fn", TRACK_F, ids=lambda fn: fn.__name__)
 @pytest.mark.parametrize("f", [HUGE, [1.0, HUGE]])
 def test_a_frequency_too_large_for_floating_point_is_a_value_error(fn, f):
-    with pytest.raises(ValueError, match="frequency"):
+    with pytest.raises(ValueError, match="frequency") as err:
         fn(TRACK, f)
+    # shown as given, not as the inf it would become ("got inf Hz" before)
+    assert "1.000e+400" in str(err.value) and "inf" not in str(err.value)
+
+
+def test_a_huge_fraction_is_shown_as_a_number():
+    with pytest.raises(ValueError, match="3.333e\\+399"):
+        rv.force_transmissibility(TRACK, Fraction(HUGE, 3))
+    with pytest.raises(ValueError, match="3.333e\\+399"):
+        rv.Layer(Fraction(HUGE, 3))
 
 
 @pytest.mark.parametrize("fn", TRACK_WHEEL_F, ids=lambda fn: fn.__name__)

@@ -382,7 +382,7 @@ def test_item9_no_static_support_is_only_a_static_problem():
     assert rv.force_transmissibility(NO_BEARING, 10.0) == 0
 
 
-@pytest.mark.parametrize("track,f,match", [
+ABSURD_INPUTS = [
     (Track(CHN60, Layer(1e8, 1e300), 300.0, Layer(25e6, 0.25)), 10.0, r"pad's loss_factor = 1e\+300 is out of range"),
     (Track(CHN60, Layer(1e8, 0.25), 300.0, Layer(25e6, 1e300)), 0.0, r"bearing's loss_factor = 1e\+300 is out of range"),
     (TRACK, 1e150, r"the frequency f = 1e\+150 Hz is out of range"),
@@ -390,18 +390,27 @@ def test_item9_no_static_support_is_only_a_static_problem():
     (Track(CHN60, Layer(1e8, 0.25), 1e300, Layer(25e6, 0.25)), 100.0, r"rho_l = 1e\+300 kg/m is out of range"),
     (Track(CHN60, Layer(1e300, 0.25), 300.0, Layer(25e6, 0.25)), 10.0, r"pad stiffness = 1e\+300 N/m\^2 is out"),
     (Track(CHN60, Layer(1e8, 0.25, 1e300), 300.0, Layer(25e6)), 10.0, r"pad's viscous_damping = 1e\+300 N s/m\^2"),
-])
-@pytest.mark.parametrize("fn", [
+]
+ABSURD_RATIOS = [  # bounded ratios: at an absurd frequency alone they give their limit (issue 24)
+    lambda t, f: rv.force_transmissibility(t, f),
+    lambda t, f: rv.pad_force_transmissibility(t, [f]),
+]
+ABSURD_FNS = [
     lambda t, f: rv.rail_receptance(t, f),
     lambda t, f: rv.rail_receptance(t, [f], [0.0, 1.0], beam="timoshenko"),
     lambda t, f: rv.mass_receptance(t, f),
     lambda t, f: rv.force_transmissibility_density(t, f, 1.0),
     lambda t, f: rv.foundation_stiffness(t, f),
     lambda t, f: rv.wavenumbers(t, f),
-    lambda t, f: rv.force_transmissibility(t, f),
-    lambda t, f: rv.pad_force_transmissibility(t, [f]),
+    *ABSURD_RATIOS,
     lambda t, f: rv.interaction_force(t, PAPER_WHEEL, f),
     lambda t, f: rv.transmitted_force(t, PAPER_WHEEL, f),
+]
+
+
+@pytest.mark.parametrize("fn,track,f,match", [
+    (fn, *case) for case in ABSURD_INPUTS for fn in ABSURD_FNS
+    if not (fn in ABSURD_RATIOS and case[2].startswith("the frequency"))
 ])
 def test_items9_13_absurd_inputs_name_the_input_without_warnings(fn, track, f, match):
     with pytest.raises(ValueError, match=match) as e:

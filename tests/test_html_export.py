@@ -169,10 +169,11 @@ def _open_offline(context, page_path: Path, failed: list, network: list):
     return page, page.evaluate(TYPESET)
 
 
-@pytest.fixture(scope="module")
-def offline_browser(tmp_path_factory):
-    """Chromium that can open files and nothing else: every other request is aborted (and listed)."""
-    from browser import chromium
+@pytest.fixture
+def offline_browser(chromium_session):
+    """A new context of the run's Chromium that can open files and nothing else: every other
+    request is aborted (and listed)."""
+    from browser import new_context
 
     network = []
 
@@ -183,9 +184,10 @@ def offline_browser(tmp_path_factory):
             network.append(route.request.url)
             route.abort()
 
-    with chromium(tmp_path_factory.mktemp("chromium-profile")) as context:
-        context.route("**/*", only_files)
-        yield context, network
+    context = new_context(chromium_session)
+    context.route("**/*", only_files)
+    yield context, network
+    context.close()
 
 
 def test_maths_is_typeset_offline_in_chromium(exported, offline_browser, tmp_path):

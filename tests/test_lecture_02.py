@@ -123,42 +123,9 @@ def test_module_figures_have_labelled_axes(name):
 PRINTS = re.compile(r"It prints:\s*```text\n(.*?)```", re.S)
 
 
-def run_with_solutions():
-    """The lecture run top to bottom, each solution's code in a cell just before its check.
-
-    Returns {exercise number: (the solution markdown, what its code printed)}.
-    """
-    import nbformat
-    from nbclient import NotebookClient
-
-    from railvib_lib.coursefiles import check_key, is_check, is_solution, solution_code
-
-    nb = nbformat.read(LECTURE, as_version=4)
-    solutions = {}
-    for cell in nb.cells:
-        if is_solution(cell):
-            code = solution_code(cell)
-            solutions[re.search(r"\banswer_(\d+)\s*=", code).group(1)] = (cell.source, code)
-    cells, ran = [], {}
-    for cell in nb.cells:
-        if is_check(cell):
-            number = check_key(cell).split(".")[1]
-            ran[number] = nbformat.v4.new_code_cell(solutions[number][1])
-            cells.append(ran[number])
-        cells.append(cell)
-    nb.cells = cells
-    NotebookClient(nb, timeout=600, kernel_name="python3",
-                   resources={"metadata": {"path": str(LECTURE.parent)}}).execute()
-    return {n: (solutions[n][0], "".join(o.get("text", "") for o in cell.outputs
-                                         if o.get("output_type") == "stream"))
-            for n, cell in ran.items()}
-
-
-def test_a7_every_solution_shows_what_it_prints_and_that_is_what_it_prints():
-    for number, (markdown, printed) in sorted(run_with_solutions().items()):
-        shown = PRINTS.search(markdown)
-        assert shown, f"solution {number} shows no output ('It prints:' and a text fence)"
-        assert shown.group(1).strip() == printed.strip(), (number, shown.group(1), printed)
+# Each solution shows what it prints, and that is what it prints (a7): checked where the
+# solutions run, once per lecture, in tests/test_student_edition.py
+# (test_student_notebook_runs_unanswered_then_with_its_solutions, STATES_EVERY_OUTPUT).
 
 
 def test_a7_exercises_02_1_to_02_3_sit_in_sect_4_in_order_the_static_one_after_eqs_9_10():

@@ -1,7 +1,7 @@
 """Lecture 05 (the pad-stiffness explorer): the fixes of its cold read.
 
-Each solution states what it prints (a ``text`` fence after its code), and running the solutions in the
-lecture prints exactly that; the denominator of Eq. (12) is shown as det(K - omega^2 M), with its sign;
+Each solution states what it prints (a ``text`` fence after its code; that running it prints
+exactly that is checked in tests/test_student_edition.py, where the solutions run); the denominator of Eq. (12) is shown as det(K - omega^2 M), with its sign;
 the lecture prints the reduction over the paper's band, not only at 100 Hz; frequencies to 0.1 Hz.
 """
 
@@ -11,7 +11,6 @@ from pathlib import Path
 
 import nbformat
 import pytest
-from nbclient import NotebookClient
 
 from railvib_lib.coursefiles import is_solution, solution_code
 
@@ -41,26 +40,8 @@ def stated_outputs(nb):
     return stated
 
 
-def test_every_solution_prints_what_it_says(tmp_path):
-    nb = nbformat.read(LECTURE, as_version=4)
-    stated = stated_outputs(nb)
-    cells, ran = [], {}
-    for cell in nb.cells:
-        cells.append(cell)
-        if cell.cell_type == "code" and "answer" in cell.metadata.get("tags", []):
-            number = re.search(r"answer_(\d+)", cell.source).group(1)
-            solution = next(c for c in nb.cells if is_solution(c)
-                            and re.search(rf"\banswer_{number}\s*=", solution_code(c)))
-            ran[number] = nbformat.v4.new_code_cell(solution_code(solution))
-            cells.append(ran[number])
-    nb.cells = cells
-    NotebookClient(nb, timeout=600, kernel_name="python3",
-                   resources={"metadata": {"path": str(ROOT)}}).execute()
-    assert sorted(ran) == sorted(stated)
-    for number, cell in ran.items():
-        printed = "".join(o.get("text", "") for o in cell.outputs if o.output_type == "stream")
-        assert printed.strip() == stated[number], (number, printed)
-        assert "Exercise" not in printed
+# Every solution prints what it says: checked where the solutions run, once per lecture, in
+# tests/test_student_edition.py (test_student_notebook_runs_unanswered_then_with_its_solutions).
 
 
 def test_the_denominator_of_eq12_is_det_with_its_sign():

@@ -29,7 +29,9 @@ def _in_edition(edition, code, timeout=900):
     """Run ``code`` with the edition's own railvib_lib (the one its notebooks import)."""
     run = subprocess.run([sys.executable, "-c", textwrap.dedent(code)], cwd=edition, capture_output=True,
                          text=True, timeout=timeout, env={"PYTHONPATH": str(edition), "MPLBACKEND": "Agg",
-                                                          "PATH": "/usr/bin:/bin", "HOME": str(edition)})
+                                                          "PATH": "/usr/bin:/bin", "HOME": str(edition),
+                                                          # one BLAS thread, as in the session (conftest)
+                                                          "OPENBLAS_NUM_THREADS": "1"})
     assert run.returncode == 0, run.stderr[-3000:]
     return run.stdout
 

@@ -92,7 +92,10 @@ def test_pip_install_of_the_wheel_gives_a_working_library(wheel, tmp_path):
     constraints = tmp_path / "constraints.txt"   # the course's pins, so the test installs what CI has
     constraints.write_text("\n".join(ln for ln in (ROOT / "requirements.txt").read_text().splitlines()
                                      if "==" in ln))
-    install = subprocess.run([str(python), "-m", "pip", "install", "-q", str(wheel), "-c", str(constraints)],
+    # --no-compile: Python compiles what it imports anyway; byte-compiling every installed
+    # package up front took half of this test's time
+    install = subprocess.run([str(python), "-m", "pip", "install", "-q", "--no-compile",
+                              "--disable-pip-version-check", str(wheel), "-c", str(constraints)],
                              capture_output=True, text=True)
     assert install.returncode == 0, install.stderr[-3000:]
     code = ("import railvib_lib as rv, railvib_lib.exercises as ex, railvib_lib.export, railvib_lib.explorer, "
@@ -102,7 +105,8 @@ def test_pip_install_of_the_wheel_gives_a_working_library(wheel, tmp_path):
             "e = railvib_lib.explorer.Explorer(); assert 'render' in e.view._esm, 'live_curves.js'\n"
             "print(float(rv.force_transmissibility(rv.paper_track(), 100.0)))")
     run = subprocess.run([str(python), "-c", code], cwd=tmp_path, capture_output=True, text=True,
-                         env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path)})
+                         env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin", "HOME": str(tmp_path),
+                              "OPENBLAS_NUM_THREADS": "1"})  # one BLAS thread, as in the session (conftest)
     assert run.returncode == 0, run.stderr[-3000:]
     assert 0 < float(run.stdout.splitlines()[-1]) < 10
     check = subprocess.run([str(python), "-m", "pip", "check"], capture_output=True, text=True)

@@ -31,8 +31,30 @@ def _text(cell):
     return "".join(o.get("text", "") for o in cell.outputs if o.get("output_type") == "stream")
 
 
+#: what a solution says it prints: the ``text`` fence of its markdown
+TEXT_FENCE = re.compile(r"```text\n(.*?)```", re.S)
+#: lectures whose every solution states what it prints ("It prints:" and a text fence)
+STATES_EVERY_OUTPUT = {"02_rail_waves.ipynb", "05_pad_stiffness_explorer.ipynb"}
+
+
+def _solutions(full) -> dict:
+    """{exercise number: (the solution's markdown, its code)} of a full notebook."""
+    solutions = {}
+    for cell in full.cells:
+        if is_solution(cell):
+            code = solution_code(cell)
+            m = re.search(r"\banswer_(\d+)\s*=", code)
+            assert m, "a solution that sets no answer_K"
+            solutions[m.group(1)] = (cell.source, code)
+    return solutions
+
+
 @pytest.mark.parametrize("path", FULL, ids=lambda p: p.name)
-def test_student_notebook_has_checks_but_no_solutions_and_runs(edition, path):
+def test_student_notebook_runs_unanswered_then_with_its_solutions(edition, path):
+    """The edition's notebook has every check and no solution. It runs once, in the edition's
+    folder with the edition's package, each check twice: first as the student meets it, every
+    answer still None ("not answered"), then after its solution's code ("correct"). Each
+    solution prints what its markdown says it prints (its ``text`` fence)."""
     full = nbformat.read(path, as_version=4)
     student = nbformat.read(edition / path.name, as_version=4)
     assert not any(is_solution(c) for c in student.cells)
@@ -41,35 +63,32 @@ def test_student_notebook_has_checks_but_no_solutions_and_runs(edition, path):
     keys_student = [check_key(c) for c in student.cells if is_check(c)]
     assert keys_student == keys_full and len(keys_full) >= 4
     assert all(not c.outputs for c in student.cells if is_check(c))
-    _execute(student, edition)
-    for cell in student.cells:
-        if is_check(cell):
-            assert "not answered" in _text(cell), (path.name, check_key(cell), _text(cell))
 
-
-@pytest.mark.parametrize("path", FULL, ids=lambda p: p.name)
-def test_solutions_put_back_make_every_check_pass(edition, path):
-    full = nbformat.read(path, as_version=4)
-    solutions = {}
-    for cell in full.cells:
-        if is_solution(cell):
-            code = solution_code(cell)
-            m = re.search(r"\banswer_(\d+)\s*=", code)
-            assert m, f"{path.name}: a solution that sets no answer_K"
-            solutions[m.group(1)] = code
-    student = nbformat.read(edition / path.name, as_version=4)
-    cells = []
+    solutions = _solutions(full)
+    cells, runs = [], []
     for cell in student.cells:
         if is_check(cell):
             number = check_key(cell).split(".")[1]
-            cells.append(nbformat.v4.new_code_cell(solutions.pop(number)))
+            unanswered = nbformat.v4.new_code_cell(cell.source)
+            solution = nbformat.v4.new_code_cell(solutions[number][1])
+            cells += [unanswered, solution]
+            runs.append((check_key(cell), unanswered, solution, cell))
         cells.append(cell)
-    assert not solutions, f"{path.name}: solutions without a check cell: {sorted(solutions)}"
+    assert {key.split(".")[1] for key, *_ in runs} == set(solutions), (
+        f"{path.name}: solutions without a check cell, or checks without a solution")
     student.cells = cells
     _execute(student, edition)
-    for cell in student.cells:
-        if is_check(cell):
-            assert f"Exercise {check_key(cell)}: correct" in _text(cell), (path.name, _text(cell))
+    for key, unanswered, solution, check in runs:
+        assert "not answered" in _text(unanswered), (path.name, key, _text(unanswered))
+        assert f"Exercise {key}: correct" in _text(check), (path.name, key, _text(check))
+        markdown = solutions[key.split(".")[1]][0]
+        stated = TEXT_FENCE.findall(markdown)
+        if path.name in STATES_EVERY_OUTPUT:
+            assert len(stated) == 1 and re.search(r"It prints:\s*```text", markdown), (
+                f"{path.name}: solution {key} states no output ('It prints:' and a text fence)")
+            assert "Exercise" not in _text(solution), (key, _text(solution))
+        if stated:
+            assert _text(solution).strip() == stated[-1].strip(), (key, stated[-1], _text(solution))
 
 
 def test_edition_has_the_lecture_page_without_exercises(edition):

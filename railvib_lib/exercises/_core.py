@@ -379,6 +379,20 @@ def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None, slips=()):
         return all(math.isfinite(g.real) and math.isfinite(g.imag)
                    and abs(g - v) <= 1e-8 * abs(v) + 1e-300 for g, v in zip(got, values))
 
+    typical_cache = {}  # a mistake's values at the reference points, computed once
+
+    def typical_values(index, points):
+        """The values of mistake ``index`` at the points; None if it cannot be evaluated. The
+        mistakes are fixed expressions (04.3's wheel receptance takes a second to derive), so
+        each is evaluated once: a list built first, then stored, so a thread sees all or none."""
+        if index not in typical_cache:
+            try:
+                values = [_evaluate(sp.sympify(mistakes[index][0]()), p) for p in points]
+            except Exception:  # noqa: BLE001 - a mistake that cannot be evaluated does not apply
+                values = None
+            typical_cache[index] = values
+        return typical_cache[index]
+
     def judge(answer):
         expr, problem = _as_expression(answer, symbols, quantity, aliases)
         if expr is None:
@@ -401,12 +415,9 @@ def _symbolic_judge(key, symbols, quantity, mistakes, aliases=None, slips=()):
             return False, "it cannot be evaluated at numbers"
         if same(got, values):
             return True, ""
-        for wrong, message in mistakes:
-            try:
-                typical = [_evaluate(sp.sympify(wrong()), p) for p in points]
-            except Exception:  # noqa: BLE001 - a mistake that cannot be evaluated does not apply
-                continue
-            if same(got, typical):
+        for index, (_wrong, message) in enumerate(mistakes):
+            typical = typical_values(index, points)
+            if typical is not None and same(got, typical):
                 return False, message
         for transform, message in slips:
             try:
