@@ -427,7 +427,7 @@ def _fit_chunk(chunk: int, n: int) -> int:
     if per_frequency > _SOLVE_LIMIT:
         raise ValueError(
             f"n_sleepers = {n} is too many for this machine's memory: the track's {n} x {n} system "
-            f"takes about {per_frequency / 2**30:.1f} GB for each frequency (the limit is "
+            f"takes about {per_frequency / 2**30:.2f} GB for each frequency (the limit is "
             f"{_SOLVE_LIMIT / 2**30:.0f} GB). A few hundred sleepers are enough for a long track "
             "(the decay rate's 66 spans need 135; the default is 241).")
     return max(1, min(chunk, _SOLVE_BUDGET // per_frequency))

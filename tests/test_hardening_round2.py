@@ -181,3 +181,46 @@ def test_the_chunk_shrinks_to_fit_and_gives_the_same_answer():
     f = np.linspace(50.0, 500.0, 9)
     np.testing.assert_allclose(rv.discrete_rail_receptance(track, f, chunk=1),
                                rv.discrete_rail_receptance(track, f, chunk=32), rtol=1e-12)
+
+
+def test_the_public_functions_give_the_same_answers_from_8_threads_as_from_one():
+    """Thread safety and purity: each call below runs alone first, then 8 of them at once (every
+    function in every thread, in a different order per thread); the answers are identical. The
+    checker's verdicts and messages too (04.3's mistakes are evaluated once, into a cache the
+    threads share)."""
+    import concurrent.futures
+
+    from railvib_lib import exercises, impact, modes, moving
+    from railvib_lib.exercises import answer_key
+
+    f = np.linspace(0.0, 800.0, 161)
+    slab = rv.paper_track("floating_slab", "super_elastic")
+    calls = {
+        "force_transmissibility": lambda: rv.force_transmissibility(slab, f),
+        "rail_receptance": lambda: rv.rail_receptance(TRACK, f, [0.0, 0.6]),
+        "interaction_force": lambda: rv.interaction_force(TRACK, rv.PAPER_WHEEL, f),
+        "track_decay_rate": lambda: rv.track_decay_rate(TRACK, f[1:]),
+        "band_force_levels": lambda: rv.band_force_levels(TRACK, rv.PAPER_WHEEL,
+                                                          rv.third_octave_bands(50, 1000), 20.0),
+        "modes.curves": lambda: modes.curves(slab)["pad"],
+        "modes.rail_noise_level": lambda: modes.rail_noise_level(TRACK),
+        "moving.dynamic_amplification": lambda: moving.dynamic_amplification(TRACK, [10.0, 50.0]),
+        "impact.rail_impulse_response": lambda: impact.rail_impulse_response(TRACK, 1e-4, 0.05),
+        # the verdicts and their messages (judge returns what check prints)
+        "check 04.3": lambda: [exercises.EXERCISES["04.3"].judge(w) for w in answer_key.wrong("04.3")],
+    }
+
+    alone = {name: call() for name, call in calls.items()}
+    orders = [list(calls)[k:] + list(calls)[:k] for k in range(8)]
+    with concurrent.futures.ThreadPoolExecutor(8) as pool:
+        together = list(pool.map(lambda order: {n: calls[n]() for n in order}, orders))
+    for results in together:
+        for name, value in results.items():
+            expected = alone[name]
+            if isinstance(expected, dict):
+                assert expected.keys() == value.keys(), name
+                for key in expected:
+                    np.testing.assert_array_equal(np.asarray(value[key]), np.asarray(expected[key]))
+            else:
+                np.testing.assert_array_equal(np.asarray(value, dtype=object),
+                                              np.asarray(expected, dtype=object), err_msg=name)
