@@ -32,10 +32,15 @@ for _threads in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
 #: whichever process runs it)
 BROWSER_FILES = ("tests/test_browser.py", "tests/test_browser_solutions.py")
 BROWSER_UNIT = "browser tests"
+#: units with a few long tests, sent right after the browser unit: xdist orders the others by
+#: their number of tests, which would leave these for last, run alone at the end
+LONG_UNITS = ("tests/test_html_export.py", "tests/test_package.py", "tests/test_grading.py",
+              "tests/test_student_edition.py", "tests/test_no_answers.py")
 
 
 class _Scheduling:
-    """pytest-xdist's scheduler: by file, the browser files as one unit, and that unit first."""
+    """pytest-xdist's scheduler: by file, the browser files as one unit, and that unit first,
+    then the files of a few long tests (LONG_UNITS)."""
 
     @staticmethod
     def pytest_xdist_make_scheduler(config, log):
@@ -47,8 +52,9 @@ class _Scheduling:
                 return BROWSER_UNIT if path in BROWSER_FILES else path
 
             def _assign_work_unit(self, node):
-                if BROWSER_UNIT in self.workqueue:
-                    self.workqueue.move_to_end(BROWSER_UNIT, last=False)
+                for unit in reversed((BROWSER_UNIT, *LONG_UNITS)):  # these first, in this order
+                    if unit in self.workqueue:
+                        self.workqueue.move_to_end(unit, last=False)
                 super()._assign_work_unit(node)
 
         return Scheduling(config, log)
