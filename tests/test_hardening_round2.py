@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 import railvib_lib as rv
-from railvib_lib import plotting
+from railvib_lib import modes, plotting
+from railvib_lib.explorer import DECAY_FREQUENCIES
 
 TRACK = rv.paper_track()
 HUGE = 10**400  # a Python int: float() of it overflows
@@ -65,9 +66,10 @@ def test_a_fraction_is_a_roughness_as_everywhere_else():
 
 
 @pytest.mark.parametrize("preset", [rv.EN15461_POSITIONS, rv.NOMINAL_THIRD_OCTAVE_CENTRES,
-                                    plotting.PAPER_FREQUENCIES, *rv.ISO3095_ROUGHNESS_LIMIT],
+                                    plotting.PAPER_FREQUENCIES, *rv.ISO3095_ROUGHNESS_LIMIT,
+                                    modes.DEFAULT_FREQUENCIES, DECAY_FREQUENCIES],
                          ids=["EN15461_POSITIONS", "centres", "PAPER_FREQUENCIES", "ISO3095 lambda",
-                              "ISO3095 level"])
+                              "ISO3095 level", "DEFAULT_FREQUENCIES", "DECAY_FREQUENCIES"])
 def test_a_preset_cannot_be_made_writeable_again(preset):
     for array in (preset, preset.base):
         if isinstance(array, np.ndarray):

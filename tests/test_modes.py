@@ -114,17 +114,8 @@ def test_the_peak_finders_refuse_grids_they_cannot_search():
         modes.upper_mode_peak([1.0, 2.0, 3.0], [1.0, 2.0], rv.paper_track())
 
 
-def test_the_presets_cannot_be_made_writeable_again():
-    """issue 24, item 11: setflags(write=True) on a preset, or on its base, raises."""
-    from railvib_lib.explorer import DECAY_FREQUENCIES
-
-    for preset in (modes.DEFAULT_FREQUENCIES, DECAY_FREQUENCIES):
-        for array in (preset, preset.base):
-            if isinstance(array, np.ndarray):
-                with pytest.raises(ValueError):
-                    array.setflags(write=True)
-        with pytest.raises(ValueError):
-            preset[0] = 0.0
+# The presets DEFAULT_FREQUENCIES and DECAY_FREQUENCIES cannot be made writeable again:
+# tests/test_hardening_round2.py, test_a_preset_cannot_be_made_writeable_again.
 
 
 def test_extreme_tracks_give_finite_frequencies_or_a_value_error():
